@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(curio VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CURIO_BUILD_TESTS "Build the test suite" ON)
+option(CURIO_BUILD_BENCH "Build the benchmarks" ON)
+option(CURIO_WERROR "Treat warnings in project code as errors" ON)
+
+# Project code is warning-clean; -ffp-contract=off keeps float results identical
+# between the portable and the vectorised sampler kernels (no FMA fusion).
+set(CURIO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast)
+if(CURIO_WERROR)
+  list(APPEND CURIO_WARNINGS -Werror)
+endif()
+add_compile_options(-ffp-contract=off)
+
+find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 CONFIG QUIET)
+
+add_subdirectory(core)
+add_subdirectory(tools/curio)
+
+if(CURIO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(CURIO_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,4 @@
+# Benchmarks are built but never run by the test command; see README "Performance".
+add_executable(curio_bench_topic_model topic_model_bench.cc reference_sampler.cc)
+target_link_libraries(curio_bench_topic_model PRIVATE curio_core benchmark::benchmark)
+target_compile_options(curio_bench_topic_model PRIVATE ${CURIO_WARNINGS})

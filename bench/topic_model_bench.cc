@@ -1,0 +1,138 @@
+// Sampler throughput, convergence and labelling cost on the reference
+// world: 64×64 cells × 400 words, 8 planted topics, V = 1000 or 6000.
+// Run: build/bench/curio_bench_topic_model --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "bench/reference_sampler.h"
+#include "core/model/batch_learning.h"
+#include "core/model/frozen_labeler.h"
+#include "core/model/gibbs_kernel.h"
+#include "core/model/perplexity.h"
+#include "core/world/generative_world.h"
+
+namespace curio::bench {
+namespace {
+
+const World& reference_world(std::size_t vocab_size) {
+  static std::map<std::size_t, std::unique_ptr<World>> cache;
+  auto& slot = cache[vocab_size];
+  if (!slot) {
+    WorldParams p;
+    p.cols = p.rows = 64;
+    p.words_per_cell = 400;
+    p.num_topics = 8;
+    p.vocab_size = vocab_size;
+    slot = std::make_unique<World>(sample_world(p, 2024));
+  }
+  return *slot;
+}
+
+// A 1024×1024-pixel map at 16 px cells with ≈3 M words, for the labelling cost.
+const World& labelling_world() {
+  static const World world = [] {
+    WorldParams p;
+    p.cols = p.rows = 64;
+    p.words_per_cell = 732;  // 4096 × 732 ≈ 3.0 M words
+    p.num_topics = 8;
+    p.vocab_size = 6000;
+    return sample_world(p, 7);
+  }();
+  return world;
+}
+
+TopicModelParams model_params(int K) {
+  TopicModelParams p;
+  p.num_topics = K;
+  p.alpha = 0.1;
+  p.beta = 0.1;
+  p.delta = 1;
+  return p;
+}
+
+void BM_ReferenceSweep(benchmark::State& state) {
+  const World& world = reference_world(static_cast<std::size_t>(state.range(0)));
+  ReferenceSampler sampler(world, 16, 0.1, 0.1, 1);
+  std::uint64_t tokens = 0;
+  for (auto _ : state) tokens += sampler.sweep();
+  state.SetItemsProcessed(static_cast<std::int64_t>(tokens));
+}
+BENCHMARK(BM_ReferenceSweep)->ArgName("V")->Arg(1000)->Arg(6000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Args: K, V, vector kernel (1) or portable (0).
+void BM_GibbsSweep(benchmark::State& state) {
+  const int K = static_cast<int>(state.range(0));
+  const World& world = reference_world(static_cast<std::size_t>(state.range(1)));
+  gibbs::set_vector_kernel_enabled(state.range(2) != 0);
+  TopicModel model(world.words, model_params(K), 1);
+  for (CellId c = 0; c < world.grid.num_cells(); ++c) model.add_cell(c);
+  std::vector<CellId> cells(world.grid.num_cells());
+  for (CellId c = 0; c < cells.size(); ++c) cells[c] = c;
+  for (int warm = 0; warm < 3; ++warm) sweep_cells(model, cells);
+  std::uint64_t tokens = 0;
+  for (auto _ : state) tokens += sweep_cells(model, cells);
+  gibbs::set_vector_kernel_enabled(true);
+  state.SetItemsProcessed(static_cast<std::int64_t>(tokens));
+  state.counters["bytes_per_word"] =
+      static_cast<double>(model.memory_bytes()) / static_cast<double>(world.words->num_words());
+}
+BENCHMARK(BM_GibbsSweep)
+    ->ArgNames({"K", "V", "simd"})
+    ->Args({16, 1000, 1})
+    ->Args({16, 6000, 1})
+    ->Args({64, 1000, 1})
+    ->Args({64, 6000, 1})
+    ->Args({16, 6000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// Quality at equal work: word perplexity after S batch sweeps relative to the
+// generating model's own perplexity on the same words (1.00 = as good as the truth).
+void BM_ConvergedPerplexity(benchmark::State& state) {
+  const World& world = reference_world(static_cast<std::size_t>(state.range(0)));
+  const int sweeps = static_cast<int>(state.range(1));
+  double learned = 0;
+  for (auto _ : state) {
+    TopicModel model(world.words, model_params(16), 3);
+    BatchOptions options;
+    options.max_sweeps = sweeps;
+    options.tolerance = 0;
+    learn_batch(model, options);
+    learned = model_word_perplexity(model);
+  }
+  const double truth = world.generating_word_perplexity();
+  state.counters["perplexity"] = learned;
+  state.counters["generating_perplexity"] = truth;
+  state.counters["ratio"] = learned / truth;
+}
+BENCHMARK(BM_ConvergedPerplexity)
+    ->ArgNames({"V", "sweeps"})
+    ->Args({1000, 50})
+    ->Args({6000, 50})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// Z_p: 20 frozen-model sweeps over ≈3 M words (plus the initial pass).
+void BM_FrozenLabelling(benchmark::State& state) {
+  const World& world = labelling_world();
+  const World& learned_on = reference_world(6000);
+  TopicModel model(learned_on.words, model_params(static_cast<int>(state.range(0))), 5);
+  BatchOptions options;
+  options.max_sweeps = 10;
+  options.tolerance = 0;
+  learn_batch(model, options);
+  const TopicWordModel phi = model.topic_word_model();
+  LabelingOptions labelling;
+  std::uint64_t tokens = 0;
+  for (auto _ : state) tokens += label_with_frozen_model(phi, *world.words, labelling, 9).token_updates;
+  state.SetItemsProcessed(static_cast<std::int64_t>(tokens));
+  state.counters["map_words"] = static_cast<double>(world.words->num_words());
+}
+BENCHMARK(BM_FrozenLabelling)->ArgName("K")->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+}  // namespace curio::bench
+
+BENCHMARK_MAIN();

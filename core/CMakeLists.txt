@@ -1,0 +1,36 @@
+# curio_core: the topic model, words, planners, exploration and evaluation.
+# No network code and no JSON: adapters live in server/ and tools/.
+add_library(curio_core
+  grid/cell_grid.cc
+  words/cell_words.cc
+  model/topic_model_params.cc
+  model/topic_word_model.cc
+  model/topic_model.cc
+  model/gibbs_kernel.cc
+  model/gibbs_kernel_portable.cc
+  model/refinement.cc
+  model/continuous_refiner.cc
+  model/batch_learning.cc
+  model/frozen_labeler.cc
+  model/perplexity.cc
+  model/model_file.cc
+  world/generative_world.cc
+  eval/mutual_information.cc
+  render/palette.cc
+)
+target_include_directories(curio_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(curio_core PRIVATE ${CURIO_WARNINGS})
+target_link_libraries(curio_core PUBLIC Threads::Threads)
+
+# The AVX-512 kernel is compiled with its own flags and chosen at run time, so
+# the same binary runs on CPUs without it.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512bw -mavx512vl" CURIO_COMPILER_HAS_AVX512)
+if(CURIO_COMPILER_HAS_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc)
+  # GCC 12's own AVX-512 headers trip -Wmaybe-uninitialized (their _mm512_undefined
+  # helpers), not our code, so that one warning is off for this file.
+  set_source_files_properties(model/gibbs_kernel_avx512.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized")
+  target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX512_KERNEL)
+endif()

@@ -1,0 +1,70 @@
+#include "core/eval/mutual_information.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace curio {
+namespace {
+
+template <typename T>
+LabelAgreement compare(std::span<const T> a, std::span<const T> b, std::uint32_t ignore) {
+  if (a.size() != b.size())
+    throw std::invalid_argument("labellings differ in length: " + std::to_string(a.size()) + " vs " +
+                                std::to_string(b.size()));
+  // Dense re-indexing keeps the contingency table small whatever the label values.
+  std::unordered_map<std::uint32_t, std::uint32_t> index_a, index_b;
+  std::vector<std::uint32_t> ia, ib;
+  ia.reserve(a.size());
+  ib.reserve(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::uint32_t x = a[i], y = b[i];
+    if (x == ignore || y == ignore) continue;
+    ia.push_back(index_a.try_emplace(x, static_cast<std::uint32_t>(index_a.size())).first->second);
+    ib.push_back(index_b.try_emplace(y, static_cast<std::uint32_t>(index_b.size())).first->second);
+  }
+  LabelAgreement out;
+  out.items = ia.size();
+  if (out.items == 0) return out;
+  const std::size_t na = index_a.size(), nb = index_b.size();
+  std::vector<double> joint(na * nb, 0.0), pa(na, 0.0), pb(nb, 0.0);
+  for (std::size_t i = 0; i < ia.size(); ++i) joint[ia[i] * nb + ib[i]] += 1.0;
+  const double n = static_cast<double>(out.items);
+  for (std::size_t x = 0; x < na; ++x)
+    for (std::size_t y = 0; y < nb; ++y) {
+      pa[x] += joint[x * nb + y];
+      pb[y] += joint[x * nb + y];
+    }
+  const auto entropy = [n](const std::vector<double>& counts) {
+    double h = 0;
+    for (double c : counts)
+      if (c > 0) h -= c / n * std::log2(c / n);
+    return h;
+  };
+  out.entropy_a = entropy(pa);
+  out.entropy_b = entropy(pb);
+  double mi = 0;
+  for (std::size_t x = 0; x < na; ++x)
+    for (std::size_t y = 0; y < nb; ++y) {
+      const double c = joint[x * nb + y];
+      if (c > 0) mi += c / n * std::log2(c * n / (pa[x] * pb[y]));
+    }
+  out.mutual_information = std::max(0.0, mi);
+  const double h = out.entropy_a + out.entropy_b;
+  out.nmi = h > 0 ? std::min(1.0, 2.0 * out.mutual_information / h) : 1.0;
+  return out;
+}
+
+}  // namespace
+
+LabelAgreement compare_labellings(std::span<const std::uint32_t> a, std::span<const std::uint32_t> b,
+                                  std::uint32_t ignore) {
+  return compare(a, b, ignore);
+}
+
+LabelAgreement compare_labellings(std::span<const std::uint16_t> a, std::span<const std::uint16_t> b,
+                                  std::uint32_t ignore) {
+  return compare(a, b, ignore);
+}
+
+}  // namespace curio

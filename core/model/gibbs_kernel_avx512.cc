@@ -1,0 +1,178 @@
+// AVX-512 Gibbs kernel for up to 64 topics (four 16-lane blocks). The
+// neighbourhood and topic totals live in registers for the whole cell, so a
+// token costs one row load, a handful of vector operations and a few scalar
+// count updates. Compiled with -mavx512f/-mavx512dq/-mavx512bw only for this
+// file and called only after a runtime CPU check.
+#include <immintrin.h>
+
+#include "core/model/gibbs_kernel.h"
+
+namespace curio::gibbs {
+namespace {
+
+template <int kShift>
+inline __m512 shifted(__m512 x) {
+  // Lane i gets x[i - kShift], zero below kShift.
+  return _mm512_castsi512_ps(
+      _mm512_alignr_epi32(_mm512_castps_si512(x), _mm512_setzero_si512(), kLanes - kShift));
+}
+
+inline __m512 prefix16(__m512 x) {
+  x = _mm512_add_ps(x, shifted<1>(x));
+  x = _mm512_add_ps(x, shifted<2>(x));
+  x = _mm512_add_ps(x, shifted<4>(x));
+  x = _mm512_add_ps(x, shifted<8>(x));
+  return x;
+}
+
+inline __m512 broadcast_last(__m512 x) { return _mm512_permutexvar_ps(_mm512_set1_epi32(kLanes - 1), x); }
+
+inline __mmask16 lane_mask(int k, int block) {
+  const int rel = k - block * kLanes;
+  return (rel >= 0 && rel < kLanes) ? static_cast<__mmask16>(1u << rel) : static_cast<__mmask16>(0);
+}
+
+// Draws k with P(k) ∝ p[k]: the same prefix sums and comparison as the
+// portable kernel's draw().
+template <int NB>
+struct Draw {
+  static int from(const __m512 (&p)[NB], const __mmask16 (&valid)[NB], Rng& rng) {
+    __m512 c[NB];
+    __m512 carry = _mm512_setzero_ps();
+    for (int b = 0; b < NB; ++b) {
+      c[b] = prefix16(p[b]);
+      if (b > 0) c[b] = _mm512_add_ps(c[b], carry);
+      carry = broadcast_last(c[b]);
+    }
+    const __m512 u = _mm512_mul_ps(_mm512_set1_ps(rng.uniform_float()), carry);
+    std::uint64_t above = 0, mass = 0;
+    for (int b = 0; b < NB; ++b) {
+      above |= static_cast<std::uint64_t>(_mm512_mask_cmp_ps_mask(valid[b], c[b], u, _CMP_GT_OQ)) << (16 * b);
+    }
+    if (above != 0) return static_cast<int>(__builtin_ctzll(above));
+    for (int b = 0; b < NB; ++b) {
+      mass |= static_cast<std::uint64_t>(
+                  _mm512_mask_cmp_ps_mask(valid[b], p[b], _mm512_setzero_ps(), _CMP_NEQ_OQ))
+              << (16 * b);
+    }
+    mass &= ~std::uint64_t{1};
+    return mass == 0 ? 0 : 63 - __builtin_clzll(mass);
+  }
+};
+
+template <int NB>
+void learning(const CellJob& job, const LearningCounts& counts, bool initial, Rng& rng) {
+  const __m512 beta = _mm512_set1_ps(job.beta), alpha = _mm512_set1_ps(job.alpha),
+               vbeta = _mm512_set1_ps(job.vocab_beta);
+  const __m512i one = _mm512_set1_epi32(1);
+  __mmask16 valid[NB];
+  __m512i topic[NB], nbr[NB];
+  for (int b = 0; b < NB; ++b) {
+    const int rem = job.num_topics - b * kLanes;
+    valid[b] = rem >= kLanes ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << rem) - 1);
+    topic[b] = _mm512_loadu_si512(counts.topic + b * kLanes);
+    nbr[b] = _mm512_loadu_si512(job.neighbourhood + b * kLanes);
+  }
+  const int S = job.stride;
+  for (std::size_t i = 0; i < job.num_words; ++i) {
+    std::int32_t* row = counts.topic_word + static_cast<std::size_t>(job.vocab[i]) * S;
+    if (i + 1 < job.num_words)
+      _mm_prefetch(reinterpret_cast<const char*>(counts.topic_word + static_cast<std::size_t>(job.vocab[i + 1]) * S),
+                   _MM_HINT_T0);
+    const int k0 = initial ? -1 : job.labels[i];
+    __m512 p[NB];
+    for (int b = 0; b < NB; ++b) {
+      const __mmask16 own = initial ? 0 : lane_mask(k0, b);
+      const __m512i loaded = _mm512_loadu_si512(row + b * kLanes);
+      const __m512i r = _mm512_mask_sub_epi32(loaded, own, loaded, one);
+      const __m512i nb = _mm512_mask_sub_epi32(nbr[b], own, nbr[b], one);
+      const __m512i nk = _mm512_mask_sub_epi32(topic[b], own, topic[b], one);
+      const __m512 rf = _mm512_add_ps(_mm512_cvtepi32_ps(r), beta);
+      const __m512 nbf = _mm512_add_ps(_mm512_cvtepi32_ps(nb), alpha);
+      const __m512 nf = _mm512_add_ps(_mm512_cvtepi32_ps(nk), vbeta);
+      p[b] = _mm512_maskz_div_ps(valid[b], _mm512_mul_ps(rf, nbf), nf);
+    }
+    const int k1 = Draw<NB>::from(p, valid, rng);
+    if (k1 != k0) {
+      if (k0 >= 0) {
+        --row[k0];
+        --job.cell_counts[k0];
+      }
+      ++row[k1];
+      ++job.cell_counts[k1];
+      for (int b = 0; b < NB; ++b) {
+        const __mmask16 down = k0 >= 0 ? lane_mask(k0, b) : 0, up = lane_mask(k1, b);
+        const __m512i topic_lowered = _mm512_mask_sub_epi32(topic[b], down, topic[b], one);
+        topic[b] = _mm512_mask_add_epi32(topic_lowered, up, topic_lowered, one);
+        const __m512i nbr_lowered = _mm512_mask_sub_epi32(nbr[b], down, nbr[b], one);
+        nbr[b] = _mm512_mask_add_epi32(nbr_lowered, up, nbr_lowered, one);
+      }
+      job.labels[i] = static_cast<std::uint16_t>(k1);
+    }
+  }
+  for (int b = 0; b < NB; ++b) {
+    _mm512_storeu_si512(counts.topic + b * kLanes, topic[b]);
+    _mm512_storeu_si512(job.neighbourhood + b * kLanes, nbr[b]);
+  }
+}
+
+template <int NB>
+void frozen(const CellJob& job, const FrozenModel& model, bool initial, Rng& rng) {
+  const __m512 alpha = _mm512_set1_ps(job.alpha);
+  const __m512i one = _mm512_set1_epi32(1);
+  __mmask16 valid[NB];
+  __m512i nbr[NB];
+  for (int b = 0; b < NB; ++b) {
+    const int rem = job.num_topics - b * kLanes;
+    valid[b] = rem >= kLanes ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << rem) - 1);
+    nbr[b] = _mm512_loadu_si512(job.neighbourhood + b * kLanes);
+  }
+  const int S = job.stride;
+  for (std::size_t i = 0; i < job.num_words; ++i) {
+    const float* phi = model.word_given_topic + static_cast<std::size_t>(job.vocab[i]) * S;
+    const int k0 = initial ? -1 : job.labels[i];
+    __m512 p[NB];
+    for (int b = 0; b < NB; ++b) {
+      const __mmask16 own = initial ? 0 : lane_mask(k0, b);
+      const __m512i nb = _mm512_mask_sub_epi32(nbr[b], own, nbr[b], one);
+      const __m512 nbf = _mm512_add_ps(_mm512_cvtepi32_ps(nb), alpha);
+      p[b] = _mm512_maskz_mul_ps(valid[b], _mm512_loadu_ps(phi + b * kLanes), nbf);
+    }
+    const int k1 = Draw<NB>::from(p, valid, rng);
+    if (k1 != k0) {
+      if (k0 >= 0) --job.cell_counts[k0];
+      ++job.cell_counts[k1];
+      for (int b = 0; b < NB; ++b) {
+        const __mmask16 down = k0 >= 0 ? lane_mask(k0, b) : 0, up = lane_mask(k1, b);
+        const __m512i lowered = _mm512_mask_sub_epi32(nbr[b], down, nbr[b], one);
+        nbr[b] = _mm512_mask_add_epi32(lowered, up, lowered, one);
+      }
+      job.labels[i] = static_cast<std::uint16_t>(k1);
+    }
+  }
+  for (int b = 0; b < NB; ++b) _mm512_storeu_si512(job.neighbourhood + b * kLanes, nbr[b]);
+}
+
+}  // namespace
+
+bool resample_learning_avx512(const CellJob& job, const LearningCounts& counts, bool initial, Rng& rng) {
+  switch (job.stride / kLanes) {
+    case 1: learning<1>(job, counts, initial, rng); return true;
+    case 2: learning<2>(job, counts, initial, rng); return true;
+    case 3: learning<3>(job, counts, initial, rng); return true;
+    case 4: learning<4>(job, counts, initial, rng); return true;
+    default: return false;
+  }
+}
+
+bool resample_frozen_avx512(const CellJob& job, const FrozenModel& model, bool initial, Rng& rng) {
+  switch (job.stride / kLanes) {
+    case 1: frozen<1>(job, model, initial, rng); return true;
+    case 2: frozen<2>(job, model, initial, rng); return true;
+    case 3: frozen<3>(job, model, initial, rng); return true;
+    case 4: frozen<4>(job, model, initial, rng); return true;
+    default: return false;
+  }
+}
+
+}  // namespace curio::gibbs

@@ -1,0 +1,110 @@
+#include "core/model/perplexity.h"
+
+#include <cmath>
+
+namespace curio {
+namespace {
+
+// p(v | k) for all k, with the exact −1 of the word's own label when it has one.
+void word_given_topic(const TopicModel& model, VocabId v, int own, std::vector<double>& out) {
+  const int K = model.num_topics();
+  const double beta = model.params().beta;
+  const double vocab_beta = static_cast<double>(model.vocab_size()) * beta;
+  for (int k = 0; k < K; ++k) {
+    const int minus = k == own ? 1 : 0;
+    out[k] = (model.topic_word_count(k, v) - minus + beta) / (model.topic_count(k) - minus + vocab_beta);
+  }
+}
+
+}  // namespace
+
+std::vector<double> path_topic_distribution(const TopicModel& model) {
+  const int K = model.num_topics();
+  const double alpha = model.params().alpha;
+  const double denominator = static_cast<double>(model.num_added_words()) + K * alpha;
+  std::vector<double> p(K);
+  for (int k = 0; k < K; ++k) p[k] = (model.topic_count(k) + alpha) / denominator;
+  return p;
+}
+
+double word_perplexity(const TopicModel& model, CellId g) {
+  return word_perplexity(model, g, path_topic_distribution(model));
+}
+
+double word_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics) {
+  const auto vocab = model.words().vocab_of(g);
+  if (vocab.empty()) return 1.0;
+  const int K = model.num_topics();
+  std::vector<double> pv(K);
+  double log_sum = 0;
+  for (VocabId v : vocab) {
+    word_given_topic(model, v, -1, pv);
+    double p = 0;
+    for (int k = 0; k < K; ++k) p += pv[k] * path_topics[k];
+    log_sum += std::log(p);
+  }
+  return std::exp(-log_sum / static_cast<double>(vocab.size()));
+}
+
+double topic_perplexity(const TopicModel& model, CellId g, Rng& rng) {
+  return topic_perplexity(model, g, path_topic_distribution(model), rng);
+}
+
+double topic_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics, Rng& rng) {
+  const auto vocab = model.words().vocab_of(g);
+  if (vocab.empty()) return 1.0;
+  const int K = model.num_topics();
+  const double alpha = model.params().alpha;
+  const bool counted = model.is_added(g);
+  const auto labels = model.labels_of(g);
+  const std::vector<std::int32_t> neighbourhood = model.neighbourhood_topic_counts(g);
+  std::vector<double> p(K);
+  double log_sum = 0;
+  for (std::size_t i = 0; i < vocab.size(); ++i) {
+    const int own = counted ? labels[i] : -1;
+    word_given_topic(model, vocab[i], own, p);
+    double total = 0;
+    for (int k = 0; k < K; ++k) total += (p[k] *= neighbourhood[k] - (k == own ? 1 : 0) + alpha);
+    double u = rng.uniform() * total;
+    int z = K - 1;
+    for (int k = 0; k < K; ++k) {
+      if (u < p[k]) {
+        z = k;
+        break;
+      }
+      u -= p[k];
+    }
+    log_sum += std::log(path_topics[z]);
+  }
+  return std::exp(-log_sum / static_cast<double>(vocab.size()));
+}
+
+double model_word_perplexity(const TopicModel& model) {
+  const int K = model.num_topics();
+  const double alpha = model.params().alpha;
+  const double beta = model.params().beta;
+  const double vocab_beta = static_cast<double>(model.vocab_size()) * beta;
+  const CellWords& words = model.words();
+  // The normalisers 1/(n_k + V·beta) once, instead of per word.
+  std::vector<double> inv_topic(K);
+  for (int k = 0; k < K; ++k) inv_topic[k] = 1.0 / (model.topic_count(k) + vocab_beta);
+  double log_sum = 0;
+  std::size_t n = 0;
+  std::vector<double> theta(K);
+  for (CellId c = 0; c < words.num_cells(); ++c) {
+    if (!model.is_added(c) || words.count(c) == 0) continue;
+    const auto nbr = model.neighbourhood_topic_counts(c);
+    double total = 0;
+    for (int k = 0; k < K; ++k) total += nbr[k];
+    for (int k = 0; k < K; ++k) theta[k] = (nbr[k] + alpha) / (total + K * alpha) * inv_topic[k];
+    for (VocabId v : words.vocab_of(c)) {
+      double p = 0;
+      for (int k = 0; k < K; ++k) p += (model.topic_word_count(k, v) + beta) * theta[k];
+      log_sum += std::log(p);
+      ++n;
+    }
+  }
+  return n == 0 ? 1.0 : std::exp(-log_sum / static_cast<double>(n));
+}
+
+}  // namespace curio

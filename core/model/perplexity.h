@@ -1,0 +1,30 @@
+// How surprising a cell's words are to the current model (paper §IV,
+// ALGORITHM.md §5) — what the curious planners steer by — and the map-wide
+// word perplexity used to follow convergence.
+#pragma once
+
+#include "core/model/topic_model.h"
+#include "core/random/rng.h"
+
+namespace curio {
+
+// P(k | P) = (n_P^k + alpha) / (n_P + K·alpha) over the words of the path (the
+// words added to the model so far).
+std::vector<double> path_topic_distribution(const TopicModel& model);
+
+// Eq. 7: exp(−(1/W) Σ_i log Σ_k P(w_i | k) P(k | P)) over the W words of g.
+// A cell without words has perplexity 1.
+double word_perplexity(const TopicModel& model, CellId g);
+double word_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics);
+
+// Eq. 8: each word of g gets a temporary label drawn from Eq. 2 with g's
+// neighbourhood counts — nothing is added to the model; if g is already in the
+// model each word's own label is left out — then exp(−(1/W) Σ_i log P(z_i | P)).
+double topic_perplexity(const TopicModel& model, CellId g, Rng& rng);
+double topic_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics, Rng& rng);
+
+// Word perplexity of every added word given its own neighbourhood's topic mix,
+// (n_{G(c)}^k + alpha)/(n_{G(c)} + K·alpha): how well the model explains the data.
+double model_word_perplexity(const TopicModel& model);
+
+}  // namespace curio

@@ -1,0 +1,49 @@
+// A sampler of the paper's generative process (Fig. 2, §III-B): a spatial map
+// of terrain topics drawn from the neighbourhood Dirichlet prior, topic word
+// distributions φ_k ~ Dir(beta), and words drawn from them, with the true
+// label of every word. Tests and benchmarks learn from these worlds because
+// the right answer is known.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/grid/cell_grid.h"
+#include "core/model/topic_model.h"
+#include "core/words/cell_words.h"
+
+namespace curio {
+
+struct WorldParams {
+  int cols = 64, rows = 64;   // cells
+  int cell_px = 16;           // pixels per cell side, for word positions and images
+  int num_topics = 8;         // K of the generating process
+  double alpha = 0.01;        // spatial Dirichlet concentration: smaller → fewer topics per area
+  int delta = 2;              // neighbourhood depth: larger → more mixing across borders
+  NeighbourhoodShape shape = NeighbourhoodShape::kCross;
+  double beta = 0.01;         // topic-word concentration: smaller → more distinct topics
+  std::size_t vocab_size = 1000;
+  int words_per_cell = 400;
+  int label_sweeps = 40;      // Gibbs sweeps over the prior that grow the terrain regions
+
+  // Throws std::invalid_argument naming the offending field.
+  void validate() const;
+};
+
+struct World {
+  WorldParams params;
+  CellGrid grid;
+  std::vector<TopicLabel> cell_topic;         // the terrain of each cell (the topic map)
+  std::vector<std::vector<double>> phi;       // K × V generating word distributions
+  std::vector<std::vector<double>> theta;     // C × K topic mix each cell's words were drawn from
+  std::shared_ptr<const CellWords> words;     // the observations
+  std::vector<TopicLabel> word_topic;         // true topic of each word, indexed like `words`
+
+  // Word perplexity of all words under the generating model itself: the floor a
+  // learned model's word perplexity approaches.
+  double generating_word_perplexity() const;
+};
+
+World sample_world(const WorldParams& params, std::uint64_t seed);
+
+}  // namespace curio
