@@ -16,6 +16,7 @@ add_library(curio_core
   model/model_file.cc
   world/generative_world.cc
   eval/mutual_information.cc
+  eval/topic_alignment.cc
   render/palette.cc
 )
 target_include_directories(curio_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -28,9 +29,9 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512bw -mavx512vl" CURIO_COMPILER_HAS_AVX512)
 if(CURIO_COMPILER_HAS_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc)
-  # GCC 12's own AVX-512 headers trip -Wmaybe-uninitialized (their _mm512_undefined
-  # helpers), not our code, so that one warning is off for this file.
+  # GCC 12's own AVX-512 headers trip -W(maybe-)uninitialized (their _mm512_undefined
+  # helpers), not our code, so those warnings are off for this file.
   set_source_files_properties(model/gibbs_kernel_avx512.cc PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized")
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized;-Wno-uninitialized")
   target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX512_KERNEL)
 endif()

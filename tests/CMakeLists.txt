@@ -1,1 +1,23 @@
+include(GoogleTest)
 
+# One test binary per concept folder keeps link times short and failures easy to place.
+function(curio_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE curio_core GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${CURIO_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+curio_test(core_grid_test core/cell_grid_test.cc core/cell_words_test.cc)
+curio_test(core_model_test
+  core/topic_model_test.cc
+  core/exact_posterior_test.cc
+  core/refinement_test.cc
+  core/perplexity_test.cc
+  core/model_file_test.cc
+  core/batch_learning_test.cc
+  core/frozen_labeler_test.cc)
+curio_test(core_world_test core/generative_world_test.cc)
+curio_test(core_eval_test core/mutual_information_test.cc core/topic_alignment_test.cc)
+
+add_test(NAME curio_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/curio_cli_test.sh $<TARGET_FILE:curio>)

@@ -65,13 +65,23 @@ void learning(const CellJob& job, const LearningCounts& counts, bool initial, Rn
   const __m512 beta = _mm512_set1_ps(job.beta), alpha = _mm512_set1_ps(job.alpha),
                vbeta = _mm512_set1_ps(job.vocab_beta);
   const __m512i one = _mm512_set1_epi32(1);
+  const __m512 unit = _mm512_set1_ps(1.0f);
   __mmask16 valid[NB];
   __m512i topic[NB], nbr[NB];
+  // 1/(n_k + V·beta) with and without the word's own label, kept across tokens
+  // and recomputed only when a label moves, which takes the division off the
+  // path of the many tokens whose label stays.
+  __m512 inv_full[NB], inv_minus[NB];
+  const auto reciprocals = [&](int b) {
+    inv_full[b] = _mm512_div_ps(unit, _mm512_add_ps(_mm512_cvtepi32_ps(topic[b]), vbeta));
+    inv_minus[b] = _mm512_div_ps(unit, _mm512_add_ps(_mm512_cvtepi32_ps(_mm512_sub_epi32(topic[b], one)), vbeta));
+  };
   for (int b = 0; b < NB; ++b) {
     const int rem = job.num_topics - b * kLanes;
     valid[b] = rem >= kLanes ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << rem) - 1);
     topic[b] = _mm512_loadu_si512(counts.topic + b * kLanes);
     nbr[b] = _mm512_loadu_si512(job.neighbourhood + b * kLanes);
+    reciprocals(b);
   }
   const int S = job.stride;
   for (std::size_t i = 0; i < job.num_words; ++i) {
@@ -86,11 +96,10 @@ void learning(const CellJob& job, const LearningCounts& counts, bool initial, Rn
       const __m512i loaded = _mm512_loadu_si512(row + b * kLanes);
       const __m512i r = _mm512_mask_sub_epi32(loaded, own, loaded, one);
       const __m512i nb = _mm512_mask_sub_epi32(nbr[b], own, nbr[b], one);
-      const __m512i nk = _mm512_mask_sub_epi32(topic[b], own, topic[b], one);
       const __m512 rf = _mm512_add_ps(_mm512_cvtepi32_ps(r), beta);
       const __m512 nbf = _mm512_add_ps(_mm512_cvtepi32_ps(nb), alpha);
-      const __m512 nf = _mm512_add_ps(_mm512_cvtepi32_ps(nk), vbeta);
-      p[b] = _mm512_maskz_div_ps(valid[b], _mm512_mul_ps(rf, nbf), nf);
+      const __m512 inv = _mm512_mask_blend_ps(own, inv_full[b], inv_minus[b]);
+      p[b] = _mm512_maskz_mul_ps(valid[b], _mm512_mul_ps(rf, nbf), inv);
     }
     const int k1 = Draw<NB>::from(p, valid, rng);
     if (k1 != k0) {
@@ -102,8 +111,10 @@ void learning(const CellJob& job, const LearningCounts& counts, bool initial, Rn
       ++job.cell_counts[k1];
       for (int b = 0; b < NB; ++b) {
         const __mmask16 down = k0 >= 0 ? lane_mask(k0, b) : 0, up = lane_mask(k1, b);
+        if ((down | up) == 0) continue;
         const __m512i topic_lowered = _mm512_mask_sub_epi32(topic[b], down, topic[b], one);
         topic[b] = _mm512_mask_add_epi32(topic_lowered, up, topic_lowered, one);
+        reciprocals(b);
         const __m512i nbr_lowered = _mm512_mask_sub_epi32(nbr[b], down, nbr[b], one);
         nbr[b] = _mm512_mask_add_epi32(nbr_lowered, up, nbr_lowered, one);
       }

@@ -54,8 +54,8 @@ void resample_learning_portable(const CellJob& job, const LearningCounts& counts
       const std::int32_t own = (k == k0) ? 1 : 0;
       const float rf = static_cast<float>(row[k] - own) + job.beta;
       const float nbf = static_cast<float>(job.neighbourhood[k] - own) + job.alpha;
-      const float nf = static_cast<float>(counts.topic[k] - own) + job.vocab_beta;
-      p[k] = (rf * nbf) / nf;
+      const float inv = 1.0f / (static_cast<float>(counts.topic[k] - own) + job.vocab_beta);
+      p[k] = (rf * nbf) * inv;
     }
     std::copy(p, p + S, c);
     prefix_sum(c, S);

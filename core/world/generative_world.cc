@@ -41,6 +41,7 @@ void WorldParams::validate() const {
   if (vocab_size < 1) throw std::invalid_argument("world vocabulary must be non-empty");
   if (words_per_cell < 0 || words_per_cell > 100000) throw std::invalid_argument("words_per_cell must be in [0, 100000]");
   if (label_sweeps < 0) throw std::invalid_argument("label_sweeps must be >= 0");
+  if (prior_tokens < 1 || prior_tokens > 1024) throw std::invalid_argument("prior_tokens must be in [1, 1024]");
 }
 
 World sample_world(const WorldParams& params, std::uint64_t seed) {
@@ -53,38 +54,87 @@ World sample_world(const WorldParams& params, std::uint64_t seed) {
   const int K = params.num_topics;
   const Neighbourhood nbr(world.grid, params.delta, params.shape);
 
-  // 1. The topic map: one terrain label per cell, Gibbs-sampled from the collapsed
-  //    spatial prior P(z_c = k) ∝ n_{G(c)∖c}^k + alpha. Starting from noise, the
-  //    sweeps grow regions whose size and mixing follow alpha and delta (Fig. 2).
-  world.cell_topic.resize(C);
-  for (auto& z : world.cell_topic) z = static_cast<TopicLabel>(rng.below(K));
-  std::vector<double> cumulative(K);
-  for (int sweep = 0; sweep < params.label_sweeps; ++sweep) {
-    for (std::size_t step = 0; step < C; ++step) {
-      const CellId c = static_cast<CellId>(rng.below(C));
-      std::vector<double> weight(K, params.alpha);
-      for (CellId g : nbr.of(c))
-        if (g != c) weight[world.cell_topic[g]] += 1.0;
-      double run = 0;
-      for (int k = 0; k < K; ++k) cumulative[k] = (run += weight[k]);
-      world.cell_topic[c] = static_cast<TopicLabel>(sample_discrete(cumulative, rng));
+  // 1. The topic map. Each cell holds `prior_tokens` label tokens, Gibbs-sampled
+  //    from the collapsed spatial prior alone, P(z = k) ∝ n_{G(c)}^k + alpha
+  //    (own token excluded). Those dynamics coarsen very slowly from noise, so
+  //    we run them coarse to fine: sweeps on a grid of about 8 cells across, then on
+  //    grids twice as fine whose cells start from their parent's tokens. Every
+  //    level follows the same prior, so alpha still sets how mixed a region is
+  //    and delta how far topics bleed across borders (Fig. 2).
+  const int T = params.prior_tokens;
+  int levels = 0;
+  while ((std::max(params.cols, params.rows) >> levels) > 8) ++levels;
+  std::vector<TopicLabel> tokens;
+  std::vector<std::int32_t> cell_counts;
+  std::vector<double> cumulative(K), weight(K);
+  int level_cols = 0, level_rows = 0;
+  for (int level = levels; level >= 0; --level) {
+    const int cols = (params.cols + (1 << level) - 1) >> level, rows = (params.rows + (1 << level) - 1) >> level;
+    const CellGrid level_grid = CellGrid::from_cells(cols, rows, 1);
+    const Neighbourhood level_nbr(level_grid, params.delta, params.shape);
+    const std::size_t n = level_grid.num_cells();
+    std::vector<TopicLabel> fine(n * T);
+    for (CellId c = 0; c < n; ++c) {
+      const CellCoord at = level_grid.coord(c);
+      for (int t = 0; t < T; ++t) {
+        if (tokens.empty()) {
+          // The coarsest cells start pure, one random topic each, so every
+          // topic has ground to grow from.
+          if (t == 0) fine[c * T] = static_cast<TopicLabel>(rng.below(K));
+          fine[c * T + t] = fine[c * T];
+        } else {
+          const CellId parent = static_cast<CellId>(std::min(at.row / 2, level_rows - 1) * level_cols +
+                                                    std::min(at.col / 2, level_cols - 1));
+          fine[c * T + t] = tokens[parent * T + t];
+        }
+      }
+    }
+    tokens.swap(fine);
+    level_cols = cols;
+    level_rows = rows;
+    cell_counts.assign(n * K, 0);
+    for (std::size_t i = 0; i < tokens.size(); ++i) ++cell_counts[(i / T) * K + tokens[i]];
+    std::vector<CellId> order(n);
+    for (CellId c = 0; c < n; ++c) order[c] = c;
+    for (int sweep = 0; sweep < params.label_sweeps; ++sweep) {
+      std::shuffle(order.begin(), order.end(), rng);
+      for (CellId c : order) {
+        std::fill(weight.begin(), weight.end(), params.alpha);
+        for (CellId g : level_nbr.of(c))
+          for (int k = 0; k < K; ++k) weight[k] += cell_counts[g * K + k];
+        for (int t = 0; t < T; ++t) {
+          TopicLabel& z = tokens[c * T + t];
+          --cell_counts[c * K + z];
+          weight[z] -= 1.0;
+          double run = 0;
+          for (int k = 0; k < K; ++k) cumulative[k] = (run += weight[k]);
+          z = static_cast<TopicLabel>(sample_discrete(cumulative, rng));
+          ++cell_counts[c * K + z];
+          weight[z] += 1.0;
+        }
+      }
     }
   }
-
-  // 2. Each cell's topic mix θ_{G(c)} ~ Dir(alpha + terrain counts over G(c)).
+  // 2. Each cell's topic mix θ_{G(c)}: the posterior mean of Dir(alpha) given the
+  //    prior tokens in G(c), so a cell deep inside a region speaks its region's
+  //    topic and one on a border mixes its neighbours' in proportion.
   world.theta.resize(C);
   for (CellId c = 0; c < C; ++c) {
-    std::vector<double> counts(K, 0.0);
-    for (CellId g : nbr.of(c)) counts[world.cell_topic[g]] += 1.0;
-    std::vector<double> theta(K);
-    double sum = 0;
-    for (int k = 0; k < K; ++k) {
-      std::gamma_distribution<double> gamma(params.alpha + counts[k], 1.0);
-      sum += (theta[k] = gamma(rng));
-    }
-    for (auto& t : theta) t /= sum;
+    std::vector<double> theta(K, params.alpha);
+    double total = K * params.alpha;
+    for (CellId g : nbr.of(c))
+      for (int k = 0; k < K; ++k) {
+        theta[k] += cell_counts[g * K + k];
+        total += cell_counts[g * K + k];
+      }
+    for (auto& t : theta) t /= total;
     world.theta[c] = std::move(theta);
   }
+  // A cell's terrain is the dominant topic of the mix its words are drawn from.
+  world.cell_topic.resize(C);
+  for (CellId c = 0; c < C; ++c)
+    world.cell_topic[c] =
+        static_cast<TopicLabel>(std::max_element(world.theta[c].begin(), world.theta[c].end()) - world.theta[c].begin());
 
   // 3. Topics' word distributions φ_k ~ Dir(beta).
   world.phi.resize(K);

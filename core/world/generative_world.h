@@ -24,7 +24,8 @@ struct WorldParams {
   double beta = 0.01;         // topic-word concentration: smaller → more distinct topics
   std::size_t vocab_size = 1000;
   int words_per_cell = 400;
-  int label_sweeps = 40;      // Gibbs sweeps over the prior that grow the terrain regions
+  int prior_tokens = 1;       // label tokens per cell in the prior sampler
+  int label_sweeps = 5;       // prior sweeps at each level of the coarse-to-fine sampler
 
   // Throws std::invalid_argument naming the offending field.
   void validate() const;

@@ -1,3 +1,11 @@
-add_executable(curio main.cc)
-target_link_libraries(curio PRIVATE curio_core)
+# The `curio` command line: adapters from flags and files to the core library.
+add_executable(curio
+  main.cc
+  world_options.cc
+  world_command.cc
+  demo_command.cc
+  label_image.cc
+  progress_bar.cc)
+target_link_libraries(curio PRIVATE curio_core ${OpenCV_LIBS})
+target_include_directories(curio PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(curio PRIVATE ${CURIO_WARNINGS})

@@ -1,1 +1,22 @@
-int main() { return 0; }
+// `curio`: the command line for generating worlds, learning terrain models and
+// (in later subcommands) exploring maps.
+#include <cstdio>
+#include <exception>
+
+#include "tools/curio/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Curio: curiosity-driven exploration and terrain topic models"};
+  app.require_subcommand(1);
+  curio::cli::register_world_command(app);
+  curio::cli::register_demo_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "curio: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

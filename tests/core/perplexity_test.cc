@@ -1,0 +1,127 @@
+#include "core/model/perplexity.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/model/batch_learning.h"
+#include "tests/core/test_worlds.h"
+
+namespace curio {
+namespace {
+
+using testing::params_with;
+using testing::small_world;
+
+TEST(Perplexity, EmptyModelGivesVocabularySizedWordPerplexity) {
+  // With no counts p(v|k) = 1/V for every k, so the perplexity is exactly V.
+  const World world = small_world(1, 4, 6, 20, 50);
+  TopicModel model(world.words, params_with(4), 1);
+  EXPECT_NEAR(word_perplexity(model, 5), 50.0, 1e-9);
+}
+
+TEST(Perplexity, CellWithoutWordsHasPerplexityOne) {
+  const CellGrid grid(16, 8, 8);
+  const auto words = std::make_shared<CellWords>(grid, std::vector<Word>{{1, 12, 3}}, 3);
+  TopicModel model(words, params_with(2), 1);
+  model.add_cell(1);
+  Rng rng(1);
+  EXPECT_EQ(word_perplexity(model, 0), 1.0);
+  EXPECT_EQ(topic_perplexity(model, 0, rng), 1.0);
+}
+
+TEST(Perplexity, WordPerplexityMatchesHandComputation) {
+  // Two cells, K = 2, V = 2; cell 0 holds words {0, 0, 1}, cell 1 holds {1}.
+  const CellGrid grid(8, 4, 4);
+  const std::vector<Word> w = {{0, 0, 0}, {0, 1, 0}, {1, 2, 0}, {1, 5, 0}};
+  const auto words = std::make_shared<CellWords>(grid, w, 2);
+  TopicModel model(words, params_with(2, 0.5, 0.25), 3);
+  model.add_cell(0);
+  const double alpha = 0.5, beta = 0.25;
+  const auto P = path_topic_distribution(model);
+  double expected_log = 0;
+  const double v = 1;  // cell 1's single word
+  double p = 0;
+  for (int k = 0; k < 2; ++k) {
+    const double pvk = (model.topic_word_count(k, 1) + beta) / (model.topic_count(k) + 2 * beta);
+    p += pvk * (model.topic_count(k) + alpha) / (3 + 2 * alpha);
+  }
+  expected_log = std::log(p) * v;
+  EXPECT_NEAR(P[0] + P[1], 1.0, 1e-12);
+  EXPECT_NEAR(word_perplexity(model, 1), std::exp(-expected_log), 1e-12);
+}
+
+TEST(Perplexity, TopicPerplexityAddsNothingAndIsSeeded) {
+  const World world = small_world(2);
+  TopicModel model(world.words, params_with(4), 1);
+  for (CellId c = 0; c < 10; ++c) model.add_cell(c);
+  const auto labels_before = std::vector<TopicLabel>(model.labels().begin(), model.labels().end());
+  const auto updates_before = model.token_updates();
+  Rng a(7), b(7);
+  const double pa = topic_perplexity(model, 50, a);
+  const double pb = topic_perplexity(model, 50, b);
+  EXPECT_EQ(pa, pb);
+  EXPECT_GE(pa, 1.0);
+  EXPECT_LE(pa, 4.0 * (1 + 1e-9) * 1e6);  // finite
+  EXPECT_FALSE(model.is_added(50));
+  EXPECT_EQ(model.token_updates(), updates_before);
+  EXPECT_EQ(std::vector<TopicLabel>(model.labels().begin(), model.labels().end()), labels_before);
+  model.check_invariants();
+  // A cell already in the model is scored too (its own labels left out).
+  Rng c(8);
+  EXPECT_TRUE(std::isfinite(topic_perplexity(model, 3, c)));
+}
+
+// Three terrains in vertical bands, each with its own block of 100 word types.
+// The path has seen terrains 0 and 1; a cell of unseen terrain 2 must look
+// more surprising than one of terrain 0 — in topic and in word perplexity.
+class UnseenTerrain : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(UnseenTerrain, IsMoreSurprisingThanSeenTerrain) {
+  const CellGrid grid = CellGrid::from_cells(24, 8, 8);
+  const auto terrain_of = [](int col) { return col / 8; };
+  std::vector<Word> words;
+  Rng rng(GetParam());
+  for (CellId c = 0; c < grid.num_cells(); ++c) {
+    const CellCoord at = grid.coord(c);
+    for (int i = 0; i < 60; ++i) {
+      const auto v = static_cast<VocabId>(terrain_of(at.col) * 100 + rng.below(100));
+      words.push_back({v, at.col * 8 + 1, at.row * 8 + 1});
+    }
+  }
+  const auto cw = std::make_shared<CellWords>(grid, words, 300);
+  TopicModel model(cw, params_with(3, 0.1, 0.1), GetParam());
+  for (int row = 0; row < 8; ++row)
+    for (int col = 2; col < 14; ++col) model.add_cell(grid.id({col, row}));
+  for (int s = 0; s < 50; ++s)
+    for (CellId c = 0; c < grid.num_cells(); ++c)
+      if (model.is_added(c)) model.refine_cell(c);
+  Rng r(GetParam() + 1);
+  double seen = 0, unseen = 0;
+  for (int row = 0; row < 8; ++row) {
+    seen += topic_perplexity(model, grid.id({0, row}), r);
+    unseen += topic_perplexity(model, grid.id({20, row}), r);
+  }
+  EXPECT_GT(unseen, 1.5 * seen);
+  EXPECT_GT(word_perplexity(model, grid.id({20, 0})), 2 * word_perplexity(model, grid.id({0, 0})));
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, UnseenTerrain, ::testing::Values(1, 2, 3, 4));
+
+TEST(Perplexity, ModelPerplexityFallsAsBatchLearningProceeds) {
+  const World world = small_world(5, 4, 16, 60, 300);
+  TopicModel model(world.words, params_with(4, 0.1, 0.05), 9);
+  BatchOptions options;
+  options.max_sweeps = 0;
+  learn_batch(model, options);
+  const double start = model_word_perplexity(model);
+  options.max_sweeps = 30;
+  options.tolerance = 0;
+  learn_batch(model, options);
+  const double end = model_word_perplexity(model);
+  EXPECT_LT(end, start);
+  EXPECT_LT(end, 1.15 * world.generating_word_perplexity());
+}
+
+}  // namespace
+}  // namespace curio
