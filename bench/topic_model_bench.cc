@@ -3,11 +3,15 @@
 // Run: build/bench/curio_bench_topic_model --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "bench/reference_sampler.h"
 #include "core/model/batch_learning.h"
+#include "core/model/continuous_refiner.h"
 #include "core/model/frozen_labeler.h"
 #include "core/model/gibbs_kernel.h"
 #include "core/model/perplexity.h"
@@ -24,6 +28,7 @@ const World& reference_world(std::size_t vocab_size) {
     p.cols = p.rows = 64;
     p.words_per_cell = 400;
     p.num_topics = 8;
+    p.delta = 1;  // the model's default neighbourhood
     p.vocab_size = vocab_size;
     slot = std::make_unique<World>(sample_world(p, 2024));
   }
@@ -89,7 +94,8 @@ BENCHMARK(BM_GibbsSweep)
     ->MinTime(2.0);
 
 // Quality at equal work: word perplexity after S batch sweeps relative to the
-// generating model's own perplexity on the same words (1.00 = as good as the truth).
+// generating model's perplexity on the same words, computed through the same
+// neighbourhood estimator (1.00 = as good as knowing the true labels and φ).
 void BM_ConvergedPerplexity(benchmark::State& state) {
   const World& world = reference_world(static_cast<std::size_t>(state.range(0)));
   const int sweeps = static_cast<int>(state.range(1));
@@ -102,10 +108,12 @@ void BM_ConvergedPerplexity(benchmark::State& state) {
     learn_batch(model, options);
     learned = model_word_perplexity(model);
   }
-  const double truth = world.generating_word_perplexity();
+  const TopicModelParams params = model_params(16);
+  const double oracle = world.oracle_word_perplexity(params.alpha, params.delta, params.shape);
   state.counters["perplexity"] = learned;
-  state.counters["generating_perplexity"] = truth;
-  state.counters["ratio"] = learned / truth;
+  state.counters["generating"] = world.generating_word_perplexity();
+  state.counters["generating_via_model"] = oracle;
+  state.counters["ratio"] = learned / oracle;
 }
 BENCHMARK(BM_ConvergedPerplexity)
     ->ArgNames({"V", "sweeps"})
@@ -117,8 +125,8 @@ BENCHMARK(BM_ConvergedPerplexity)
 // Z_p: 20 frozen-model sweeps over ≈3 M words (plus the initial pass).
 void BM_FrozenLabelling(benchmark::State& state) {
   const World& world = labelling_world();
-  const World& learned_on = reference_world(6000);
-  TopicModel model(learned_on.words, model_params(static_cast<int>(state.range(0))), 5);
+  // Φ learned on the same map, as after an exploration run.
+  TopicModel model(world.words, model_params(static_cast<int>(state.range(0))), 5);
   BatchOptions options;
   options.max_sweeps = 10;
   options.tolerance = 0;
@@ -131,6 +139,31 @@ void BM_FrozenLabelling(benchmark::State& state) {
   state.counters["map_words"] = static_cast<double>(world.words->num_words());
 }
 BENCHMARK(BM_FrozenLabelling)->ArgName("K")->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// How long adding an observation waits while refinement runs in the background
+// (Algorithm 1's loop). The bound is 1 ms; reported as p50/p99/max µs.
+void BM_ObserveLatencyUnderRefinement(benchmark::State& state) {
+  const World& world = reference_world(1000);
+  std::vector<double> waits;
+  for (auto _ : state) {
+    TopicModel model(world.words, model_params(16), 11);
+    RealtimeRefiner refiner(model, 0.5, 12);
+    ContinuousRefiner background(refiner);
+    background.start();
+    for (CellId c = 0; c < 400; ++c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      background.observe(c * 7 % static_cast<CellId>(world.grid.num_cells()));
+      waits.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      std::this_thread::sleep_for(std::chrono::microseconds(500));  // refinement runs meanwhile
+    }
+    background.stop();
+  }
+  std::sort(waits.begin(), waits.end());
+  state.counters["p50_us"] = waits[waits.size() / 2];
+  state.counters["p99_us"] = waits[waits.size() * 99 / 100];
+  state.counters["max_us"] = waits.back();
+}
+BENCHMARK(BM_ObserveLatencyUnderRefinement)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace curio::bench

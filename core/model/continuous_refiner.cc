@@ -13,10 +13,12 @@ void ContinuousRefiner::start() {
 }
 
 void ContinuousRefiner::stop() {
+  // Raise the flags before taking the lock: the refinement thread holds it while
+  // it works and lets go only once it sees them.
+  stopping_ = true;
+  interrupt_ = true;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-    interrupt_ = true;
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();

@@ -185,4 +185,32 @@ double World::generating_word_perplexity() const {
   return n == 0 ? 1.0 : std::exp(-log_sum / static_cast<double>(n));
 }
 
+double World::oracle_word_perplexity(double alpha, int delta, NeighbourhoodShape shape) const {
+  const Neighbourhood nbr(grid, delta, shape);
+  const std::size_t K = phi.size();
+  std::vector<double> cell_counts(grid.num_cells() * K, 0.0);
+  for (CellId c = 0; c < grid.num_cells(); ++c)
+    for (std::uint32_t i = words->begin(c); i < words->end(c); ++i) cell_counts[c * K + word_topic[i]] += 1;
+  double log_sum = 0;
+  std::size_t n = 0;
+  std::vector<double> mix(K);
+  for (CellId c = 0; c < grid.num_cells(); ++c) {
+    if (words->count(c) == 0) continue;
+    double total = K * alpha;
+    std::fill(mix.begin(), mix.end(), alpha);
+    for (CellId g : nbr.of(c))
+      for (std::size_t k = 0; k < K; ++k) {
+        mix[k] += cell_counts[g * K + k];
+        total += cell_counts[g * K + k];
+      }
+    for (VocabId v : words->vocab_of(c)) {
+      double p = 0;
+      for (std::size_t k = 0; k < K; ++k) p += phi[k][v] * mix[k] / total;
+      log_sum += std::log(p);
+      ++n;
+    }
+  }
+  return n == 0 ? 1.0 : std::exp(-log_sum / static_cast<double>(n));
+}
+
 }  // namespace curio

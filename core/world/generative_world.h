@@ -19,7 +19,7 @@ struct WorldParams {
   int cell_px = 16;           // pixels per cell side, for word positions and images
   int num_topics = 8;         // K of the generating process
   double alpha = 0.01;        // spatial Dirichlet concentration: smaller → fewer topics per area
-  int delta = 2;              // neighbourhood depth: larger → more mixing across borders
+  int delta = 1;              // neighbourhood depth: larger → more mixing across borders
   NeighbourhoodShape shape = NeighbourhoodShape::kCross;
   double beta = 0.01;         // topic-word concentration: smaller → more distinct topics
   std::size_t vocab_size = 1000;
@@ -40,9 +40,16 @@ struct World {
   std::shared_ptr<const CellWords> words;     // the observations
   std::vector<TopicLabel> word_topic;         // true topic of each word, indexed like `words`
 
-  // Word perplexity of all words under the generating model itself: the floor a
-  // learned model's word perplexity approaches.
+  // Word perplexity of all words under the generating model itself (true φ and
+  // each cell's true mix θ_c).
   double generating_word_perplexity() const;
+
+  // The generating model seen through the topic model's own estimator: true φ,
+  // and each cell's mix estimated from the TRUE word labels over G(c) as the
+  // model does, (n_{G(c)}^k + alpha) / (n_{G(c)} + K·alpha). A learned model's
+  // model_word_perplexity() should come within a few percent of this: the
+  // estimator's smoothing is shared, so the gap measures only the learning.
+  double oracle_word_perplexity(double alpha, int delta, NeighbourhoodShape shape) const;
 };
 
 World sample_world(const WorldParams& params, std::uint64_t seed);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/model/batch_learning.h"
@@ -108,19 +109,30 @@ TEST_P(UnseenTerrain, IsMoreSurprisingThanSeenTerrain) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, UnseenTerrain, ::testing::Values(1, 2, 3, 4));
 
-TEST(Perplexity, ModelPerplexityFallsAsBatchLearningProceeds) {
-  const World world = small_world(5, 4, 16, 60, 300);
-  TopicModel model(world.words, params_with(4, 0.1, 0.05), 9);
-  BatchOptions options;
-  options.max_sweeps = 0;
-  learn_batch(model, options);
-  const double start = model_word_perplexity(model);
-  options.max_sweeps = 30;
-  options.tolerance = 0;
-  learn_batch(model, options);
-  const double end = model_word_perplexity(model);
-  EXPECT_LT(end, start);
-  EXPECT_LT(end, 1.15 * world.generating_word_perplexity());
+TEST(Perplexity, BatchLearningConvergesToTheGeneratingModelsPerplexity) {
+  WorldParams p;
+  p.cols = p.rows = 32;
+  p.num_topics = 4;
+  p.vocab_size = 1000;
+  p.words_per_cell = 100;
+  const World world = sample_world(p, 5);
+  // Through the model's own estimator the truth is the floor; a converged chain
+  // comes within a few percent of it. A Gibbs chain can sit in a local optimum
+  // (two terrains merged), so the median of five chains is what is held to it.
+  const double oracle = world.oracle_word_perplexity(0.1, 1, NeighbourhoodShape::kCross);
+  std::vector<double> ratios;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    TopicModel model(world.words, params_with(4), seed);
+    BatchOptions options;
+    options.max_sweeps = 200;
+    options.tolerance = 0;
+    learn_batch(model, options);
+    const double end = model_word_perplexity(model);
+    EXPECT_GT(end, 0.95 * oracle) << "seed " << seed;
+    ratios.push_back(end / oracle);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_LT(ratios[2], 1.01) << "worst " << ratios.back();
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <future>
 #include <thread>
 
 #include "core/model/continuous_refiner.h"
@@ -142,6 +143,22 @@ TEST(ContinuousRefiner, RefinesInTheBackgroundWhileObservationsArrive) {
   background.stop();
   EXPECT_EQ(path, 40u);
   EXPECT_GE(background.token_updates(), 100000u);
+  model.check_invariants();
+}
+
+TEST(ContinuousRefiner, StopReturnsWhileRefinementIsBusy) {
+  // Regression: stop() once waited for a lock the busy refinement thread never released.
+  const World world = small_world(7);
+  TopicModel model(world.words, params_with(4), 1);
+  RealtimeRefiner refiner(model, 0.5, 1);
+  ContinuousRefiner background(refiner);
+  background.start();
+  for (CellId c = 0; c < 10; ++c) background.observe(c);
+  for (int i = 0; i < 2000 && background.token_updates() < 50000; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_GE(background.token_updates(), 50000u);  // busy refining now
+  auto stopped = std::async(std::launch::async, [&] { background.stop(); });
+  ASSERT_EQ(stopped.wait_for(std::chrono::seconds(10)), std::future_status::ready) << "stop() hung";
   model.check_invariants();
 }
 

@@ -75,6 +75,7 @@ void run_demo(const DemoOptions& o) {
       {"seconds", seconds},
       {"word_perplexity", model_word_perplexity(model)},
       {"generating_word_perplexity", world.generating_word_perplexity()},
+      {"oracle_word_perplexity", world.oracle_word_perplexity(o.model.alpha, o.model.delta, o.model.shape)},
       {"words_vs_truth", {{"mi_bits", words_vs_truth.mutual_information}, {"nmi", words_vs_truth.nmi}}},
       {"cells_vs_truth", {{"mi_bits", cells_vs_truth.mutual_information}, {"nmi", cells_vs_truth.nmi}}},
   };
