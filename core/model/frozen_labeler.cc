@@ -66,6 +66,10 @@ MapLabels label_with_frozen_model(const TopicWordModel& model, const CellWords& 
     for (CellId c : order) run_cell(c, /*initial=*/pass == 0);
   }
   out.cell_labels = cell_majority_labels(words, out.word_labels, K);
+  out.cell_topic_counts.resize(words.num_cells() * K);
+  for (CellId c = 0; c < words.num_cells(); ++c)
+    for (int k = 0; k < K; ++k)
+      out.cell_topic_counts[static_cast<std::size_t>(c) * K + k] = cell_topic[static_cast<std::size_t>(c) * stride + k];
   return out;
 }
 

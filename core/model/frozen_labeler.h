@@ -16,6 +16,7 @@ inline constexpr TopicLabel kNoLabel = 0xFFFF;
 struct MapLabels {
   std::vector<TopicLabel> word_labels;  // indexed like CellWords
   std::vector<TopicLabel> cell_labels;  // most frequent word label per cell; kNoLabel for empty cells
+  std::vector<std::int32_t> cell_topic_counts;  // C × K: n_c^k of the final labels
   std::uint64_t token_updates = 0;
 };
 

@@ -55,6 +55,25 @@ TEST(FrozenLabeler, IsDeterministicAndKernelIndependent) {
   }
 }
 
+TEST(FrozenLabeler, CountsMatchTheLabelsAndTheModelStaysFrozen) {
+  const World world = testing::small_world(6, 3, 10, 30, 200);
+  TopicModel model(world.words, testing::params_with(5), 1);
+  BatchOptions options;
+  options.max_sweeps = 3;
+  learn_batch(model, options);
+  const TopicWordModel phi = model.topic_word_model();
+  const TopicWordModel before = phi;
+  const MapLabels labels = label_with_frozen_model(phi, *world.words, {}, 2);
+  EXPECT_EQ(phi, before);
+  std::vector<std::int32_t> recount(world.words->num_cells() * 5, 0);
+  for (CellId c = 0; c < world.words->num_cells(); ++c)
+    for (std::uint32_t i = world.words->begin(c); i < world.words->end(c); ++i) {
+      ASSERT_LT(labels.word_labels[i], 5);
+      ++recount[c * 5 + labels.word_labels[i]];
+    }
+  EXPECT_EQ(recount, labels.cell_topic_counts);
+}
+
 TEST(FrozenLabeler, RejectsAModelOfAnotherVocabulary) {
   const World world = testing::small_world(2);
   TopicWordModel phi;
