@@ -14,6 +14,7 @@ add_library(curio_core
   model/frozen_labeler.cc
   model/perplexity.cc
   model/model_file.cc
+  io/checked_file.cc
   world/generative_world.cc
   eval/mutual_information.cc
   eval/topic_alignment.cc

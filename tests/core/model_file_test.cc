@@ -63,14 +63,14 @@ void expect_error(const std::string& bytes, const std::string& fragment) {
     parse(bytes);
     FAIL() << "accepted a bad model file; expected an error containing '" << fragment << "'";
   } catch (const ModelFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << e.what();
   }
 }
 
 TEST(ModelFile, RejectsBadFilesWithClearErrors) {
   const std::string good = serialised(learned_model());
   expect_error("", "empty");
-  expect_error("PNG\x89 not a model\n", "not a Curio model");
+  expect_error("PNG\x89 not a model\n", "not a curio-topic-model file");
   expect_error("curio-topic-model 9\n", "version 9");
   expect_error(good.substr(0, good.size() / 2), "truncated");
   std::string flipped = good;

@@ -1,0 +1,50 @@
+// The one container shape all of Curio's own data files share (models,
+// dictionaries): a short text header of "key value" lines, a blank line, a
+// binary payload, and an FNV-1a checksum line. Readable with `head`, mappable
+// from any language, and corruption or truncation is caught before use.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace curio {
+
+// Thrown for any file that is not valid; the message names the file kind and what is wrong.
+class DataFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CheckedFile {
+  std::string kind;  // first word of the first line, e.g. "curio-topic-model"
+  int version = 1;
+  std::vector<std::pair<std::string, std::string>> fields;  // in order
+  std::vector<unsigned char> payload;
+
+  // The value of `key`; throws DataFileError naming the kind if missing.
+  const std::string& field(const std::string& key) const;
+  long long integer_field(const std::string& key, long long min, long long max) const;
+  double positive_field(const std::string& key) const;
+};
+
+std::uint64_t fnv1a64(const unsigned char* data, std::size_t n);
+
+void write_checked(std::ostream& out, const CheckedFile& file);
+// Reads a file of the given kind and version; the payload may be at most
+// max_payload bytes (checked before it is allocated).
+CheckedFile read_checked(std::istream& in, const std::string& kind, int version, std::size_t max_payload);
+
+// File variants: written beside the target and renamed into place.
+void save_checked_file(const std::string& path, const CheckedFile& file);
+CheckedFile load_checked_file(const std::string& path, const std::string& kind, int version,
+                              std::size_t max_payload);
+
+// Little-endian packing helpers for payloads.
+void append_u32(std::vector<unsigned char>& out, std::uint32_t v);
+std::uint32_t read_u32(const unsigned char* p);
+
+}  // namespace curio
