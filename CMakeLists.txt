@@ -22,7 +22,7 @@ endif()
 add_compile_options(-ffp-contract=off)
 
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 find_package(CLI11 CONFIG QUIET)
 
 add_subdirectory(core)

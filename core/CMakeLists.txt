@@ -1,5 +1,6 @@
 # curio_core: the topic model, words, planners, exploration and evaluation.
-# No network code and no JSON: adapters live in server/ and tools/.
+# No network code and no JSON: adapters live in server/ and tools/. OpenCV is
+# used for image decoding and the word extractors only.
 add_library(curio_core
   grid/cell_grid.cc
   words/cell_words.cc
@@ -19,20 +20,34 @@ add_library(curio_core
   eval/mutual_information.cc
   eval/topic_alignment.cc
   render/palette.cc
+  image/image_header.cc
+  image/map_image.cc
+  image/gimp_pattern.cc
+  world/texture_mosaic.cc
+  features/nearest_centre.cc
+  util/allocator_tuning.cc
+  features/nearest_centre_portable.cc
+  features/texton_filter_bank.cc
+  features/dictionaries.cc
+  features/word_extractor.cc
+  features/vocabulary_training.cc
 )
 target_include_directories(curio_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(curio_core PRIVATE ${CURIO_WARNINGS})
-target_link_libraries(curio_core PUBLIC Threads::Threads)
+target_link_libraries(curio_core PUBLIC Threads::Threads ${OpenCV_LIBS})
+target_include_directories(curio_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # The AVX-512 kernel is compiled with its own flags and chosen at run time, so
 # the same binary runs on CPUs without it.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512bw -mavx512vl" CURIO_COMPILER_HAS_AVX512)
 if(CURIO_COMPILER_HAS_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc)
+  target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc features/nearest_centre_avx512.cc)
   # GCC 12's own AVX-512 headers trip -W(maybe-)uninitialized (their _mm512_undefined
   # helpers), not our code, so those warnings are off for this file.
   set_source_files_properties(model/gibbs_kernel_avx512.cc PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized;-Wno-uninitialized")
+  set_source_files_properties(features/nearest_centre_avx512.cc PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mpopcnt;-mfma;-Wno-maybe-uninitialized;-Wno-uninitialized")
   target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX512_KERNEL)
 endif()

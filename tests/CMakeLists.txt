@@ -21,3 +21,6 @@ curio_test(core_world_test core/generative_world_test.cc)
 curio_test(core_eval_test core/mutual_information_test.cc core/topic_alignment_test.cc)
 
 add_test(NAME curio_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/curio_cli_test.sh $<TARGET_FILE:curio>)
+
+curio_test(core_words_test core/map_image_test.cc core/word_extractor_test.cc core/texture_mosaic_test.cc)
+target_compile_definitions(core_words_test PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

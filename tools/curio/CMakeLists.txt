@@ -5,7 +5,12 @@ add_executable(curio
   world_command.cc
   demo_command.cc
   label_image.cc
-  progress_bar.cc)
+  progress_bar.cc
+  data_paths.cc
+  vocab_command.cc
+  mosaic_command.cc
+  words_command.cc)
 target_link_libraries(curio PRIVATE curio_core ${OpenCV_LIBS})
 target_include_directories(curio PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(curio PRIVATE ${CURIO_WARNINGS})
+target_compile_definitions(curio PRIVATE CURIO_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

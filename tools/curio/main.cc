@@ -3,13 +3,18 @@
 #include <cstdio>
 #include <exception>
 
+#include "core/util/allocator_tuning.h"
 #include "tools/curio/commands.h"
 
 int main(int argc, char** argv) {
+  curio::keep_large_allocations_in_heap();
   CLI::App app{"Curio: curiosity-driven exploration and terrain topic models"};
   app.require_subcommand(1);
   curio::cli::register_world_command(app);
   curio::cli::register_demo_command(app);
+  curio::cli::register_vocab_command(app);
+  curio::cli::register_mosaic_command(app);
+  curio::cli::register_words_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,122 @@
+#include "core/image/image_header.h"
+
+#include <cstring>
+
+namespace curio {
+namespace {
+
+std::uint32_t be16(const unsigned char* p) { return static_cast<std::uint32_t>(p[0]) << 8 | p[1]; }
+std::uint32_t be32(const unsigned char* p) { return be16(p) << 16 | be16(p + 2); }
+
+std::optional<ImageHeader> png_header(std::span<const unsigned char> b, std::string& problem) {
+  if (b.size() < 24 || std::memcmp(b.data() + 12, "IHDR", 4) != 0) {
+    problem = "PNG header is cut short or has no IHDR chunk";
+    return std::nullopt;
+  }
+  return ImageHeader{ImageFormat::kPng, be32(b.data() + 16), be32(b.data() + 20)};
+}
+
+std::optional<ImageHeader> jpeg_header(std::span<const unsigned char> b, std::string& problem) {
+  std::size_t i = 2;
+  while (i + 4 <= b.size()) {
+    if (b[i] != 0xFF) {
+      problem = "JPEG marker structure is corrupt";
+      return std::nullopt;
+    }
+    const unsigned char marker = b[i + 1];
+    if (marker == 0xFF) {  // fill byte
+      ++i;
+      continue;
+    }
+    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {
+      i += 2;
+      continue;
+    }
+    const std::uint32_t length = be16(b.data() + i + 2);
+    if (length < 2) break;
+    const bool start_of_frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (start_of_frame) {
+      if (i + 9 > b.size()) break;
+      return ImageHeader{ImageFormat::kJpeg, be16(b.data() + i + 7), be16(b.data() + i + 5)};
+    }
+    if (marker == 0xDA || marker == 0xD9) break;  // scan data before any frame header
+    i += 2 + length;
+  }
+  problem = "JPEG has no frame header (file cut short or corrupt)";
+  return std::nullopt;
+}
+
+std::optional<ImageHeader> tiff_header(std::span<const unsigned char> b, std::string& problem) {
+  const bool little = b[0] == 'I';
+  const auto u16 = [&](std::size_t at) -> std::uint32_t {
+    return little ? (static_cast<std::uint32_t>(b[at + 1]) << 8 | b[at]) : be16(b.data() + at);
+  };
+  const auto u32 = [&](std::size_t at) -> std::uint32_t {
+    return little ? (u16(at + 2) << 16 | u16(at)) : be32(b.data() + at);
+  };
+  if (b.size() < 8) {
+    problem = "TIFF header is cut short";
+    return std::nullopt;
+  }
+  const std::uint32_t ifd = u32(4);
+  if (ifd < 8 || static_cast<std::size_t>(ifd) + 2 > b.size()) {
+    problem = "TIFF directory offset points outside the file (truncated or corrupt)";
+    return std::nullopt;
+  }
+  const std::uint32_t entries = u16(ifd);
+  if (static_cast<std::size_t>(ifd) + 2 + 12ull * entries > b.size()) {
+    problem = "TIFF directory runs past the end of the file (truncated)";
+    return std::nullopt;
+  }
+  ImageHeader h{ImageFormat::kTiff, 0, 0};
+  for (std::uint32_t e = 0; e < entries; ++e) {
+    const std::size_t at = ifd + 2 + 12 * e;
+    const std::uint32_t tag = u16(at), type = u16(at + 2);
+    const std::uint32_t value = type == 3 ? u16(at + 8) : u32(at + 8);  // SHORT or LONG
+    if (tag == 256) h.width = value;
+    if (tag == 257) h.height = value;
+  }
+  return h;
+}
+
+}  // namespace
+
+std::string to_string(ImageFormat f) {
+  switch (f) {
+    case ImageFormat::kPng: return "PNG";
+    case ImageFormat::kJpeg: return "JPEG";
+    case ImageFormat::kTiff: return "TIFF";
+  }
+  return "?";
+}
+
+std::optional<ImageHeader> read_image_header(std::span<const unsigned char> b, std::string& problem) {
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  std::optional<ImageHeader> h;
+  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
+    h = png_header(b, problem);
+  } else if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) {
+    h = jpeg_header(b, problem);
+  } else if (b.size() >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
+                               (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42))) {
+    h = tiff_header(b, problem);
+  } else {
+    problem = "not a PNG, JPEG or TIFF file (unrecognised signature)";
+    return std::nullopt;
+  }
+  if (h && (h->width == 0 || h->height == 0)) {
+    problem = to_string(h->format) + " header declares a zero-sized image";
+    return std::nullopt;
+  }
+  return h;
+}
+
+bool jpeg_has_end_marker(std::span<const unsigned char> b) {
+  // Allow trailing padding after EOI, as some writers add.
+  const std::size_t window = std::min<std::size_t>(b.size(), 4096);
+  for (std::size_t i = b.size() - window; i + 1 < b.size(); ++i)
+    if (b[i] == 0xFF && b[i + 1] == 0xD9) return true;
+  return false;
+}
+
+}  // namespace curio
