@@ -3,6 +3,8 @@
 // Run: build/bench/curio_bench_words --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -54,6 +56,9 @@ void BM_ExtractAll(benchmark::State& state) {
   for (auto _ : state) words = features::extract_words(f.map, {&f.textons, &f.orb}, config).words.size();
   state.counters["words"] = static_cast<double>(words);
   state.counters["bytes_per_word"] = static_cast<double>(sizeof(Word));
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   report_per_megapixel(state, f.map);
 }
 BENCHMARK(BM_ExtractAll)->Unit(benchmark::kMillisecond)->MinTime(3.0);
@@ -98,7 +103,7 @@ void BM_TextonNearestCentre(benchmark::State& state) {
   features::set_vector_search_enabled(true);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * out.size()));
 }
-BENCHMARK(BM_TextonNearestCentre)->ArgName("simd")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_TextonNearestCentre)->ArgName("simd")->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace curio::bench
