@@ -26,6 +26,9 @@ add_library(curio_core
   world/texture_mosaic.cc
   features/nearest_centre.cc
   util/allocator_tuning.cc
+  explore/planner.cc
+  explore/exploration.cc
+  explore/run_evaluation.cc
   features/nearest_centre_portable.cc
   features/texton_filter_bank.cc
   features/dictionaries.cc

@@ -1,0 +1,140 @@
+#include "core/explore/run_evaluation.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "core/eval/mutual_information.h"
+#include "core/eval/topic_alignment.h"
+#include "core/io/checked_file.h"
+
+namespace curio {
+namespace {
+
+Agreement agree(std::span<const TopicLabel> a, std::span<const TopicLabel> b) {
+  const auto r = compare_labellings(a, b);
+  return {r.mutual_information, r.nmi};
+}
+
+std::vector<TopicLabel> cell_majority(const CellWords& words, std::span<const TopicLabel> word_labels, int classes) {
+  std::vector<TopicLabel> out(words.num_cells(), kNoLabel);
+  std::vector<std::uint32_t> hist(classes);
+  for (CellId c = 0; c < words.num_cells(); ++c) {
+    std::fill(hist.begin(), hist.end(), 0);
+    bool any = false;
+    for (std::uint32_t i = words.begin(c); i < words.end(c); ++i)
+      if (word_labels[i] != kNoLabel) {
+        ++hist[word_labels[i]];
+        any = true;
+      }
+    if (any) out[c] = static_cast<TopicLabel>(std::max_element(hist.begin(), hist.end()) - hist.begin());
+  }
+  return out;
+}
+
+}  // namespace
+
+GroundTruth ground_truth_from_labels(const CellWords& words, const cv::Mat& packed, std::optional<std::int32_t> ignore) {
+  if (packed.type() != CV_32SC1) throw std::invalid_argument("label image must be packed CV_32SC1");
+  if (packed.cols != words.grid().width_px() || packed.rows != words.grid().height_px())
+    throw std::invalid_argument("the label image is " + std::to_string(packed.cols) + "x" + std::to_string(packed.rows) +
+                                " but the map is " + std::to_string(words.grid().width_px()) + "x" +
+                                std::to_string(words.grid().height_px()) + ": upload a label image of the map's size");
+  GroundTruth t;
+  std::map<std::int32_t, TopicLabel> classes;
+  t.word_class.resize(words.num_words());
+  for (std::uint32_t i = 0; i < words.num_words(); ++i) {
+    const std::int32_t v = packed.at<std::int32_t>(words.y(i), words.x(i));
+    if (ignore && v == *ignore) {
+      t.word_class[i] = kNoLabel;
+      continue;
+    }
+    auto [it, added] = classes.try_emplace(v, static_cast<TopicLabel>(classes.size()));
+    if (classes.size() >= kNoLabel) throw std::invalid_argument("the label image has too many distinct values (> 65534)");
+    t.word_class[i] = it->second;
+  }
+  t.num_classes = static_cast<int>(classes.size());
+  t.class_values.resize(classes.size());
+  for (const auto& [value, index] : classes) t.class_values[index] = value;
+  t.cell_class = cell_majority(words, t.word_class, std::max(1, t.num_classes));
+  return t;
+}
+
+GroundTruth ground_truth_from_world(const World& world) {
+  GroundTruth t;
+  t.word_class = world.word_topic;
+  t.num_classes = world.params.num_topics;
+  for (int k = 0; k < t.num_classes; ++k) t.class_values.push_back(k);
+  t.cell_class = world.cell_topic;
+  return t;
+}
+
+RunEvaluation evaluate_run(const TopicWordModel& phi, const CellWords& words, const LabelingOptions& labelling,
+                           std::uint64_t seed, const GroundTruth* truth, const std::vector<TopicLabel>* batch) {
+  RunEvaluation e;
+  e.map = label_with_frozen_model(phi, words, labelling, seed);
+  const std::span<const TopicLabel> zp(e.map.word_labels), zp_cells(e.map.cell_labels);
+  if (truth) {
+    e.truth_words = agree(zp, truth->word_class);
+    e.truth_cells = agree(zp_cells, truth->cell_class);
+    Rng rng(seed ^ 0xabcdefULL);
+    std::vector<TopicLabel> random(words.num_words());
+    for (auto& z : random) z = static_cast<TopicLabel>(rng.below(phi.num_topics));
+    e.random_truth_words = agree(random, truth->word_class);
+    e.colour_of_topic = align_topics(zp, phi.num_topics, truth->word_class, std::max(1, truth->num_classes));
+  }
+  if (batch) {
+    const auto batch_cells = cell_majority(words, *batch, phi.num_topics);
+    e.batch_words = agree(zp, *batch);
+    e.batch_cells = agree(zp_cells, batch_cells);
+    if (!truth) e.colour_of_topic = align_topics(zp, phi.num_topics, *batch, phi.num_topics);
+  }
+  return e;
+}
+
+std::vector<TopicLabel> batch_reference_labels(const std::shared_ptr<const CellWords>& words,
+                                               const TopicModelParams& params, const BatchOptions& options,
+                                               std::uint64_t seed, const std::string& cache_dir) {
+  // The key covers everything the labels depend on.
+  std::vector<unsigned char> key_bytes;
+  const auto vocab = words->vocab();
+  for (VocabId v : vocab) append_u32(key_bytes, v);
+  for (CellId c = 0; c <= words->num_cells(); ++c) append_u32(key_bytes, c < words->num_cells() ? words->begin(c) : 0);
+  char key[128];
+  std::snprintf(key, sizeof key, "%016llx-K%d-a%g-b%g-d%d-%s-s%d-t%g-seed%llu",
+                static_cast<unsigned long long>(fnv1a64(key_bytes.data(), key_bytes.size())), params.num_topics,
+                params.alpha, params.beta, params.delta, to_string(params.shape).c_str(), options.max_sweeps,
+                options.tolerance, static_cast<unsigned long long>(seed));
+  const std::string path = cache_dir.empty() ? "" : cache_dir + "/zb-" + key + ".labels";
+  if (!path.empty() && std::filesystem::exists(path)) {
+    try {
+      const CheckedFile f = load_checked_file(path, "curio-batch-labels", 1, words->num_words() * 2);
+      if (f.payload.size() == words->num_words() * 2) {
+        std::vector<TopicLabel> labels(words->num_words());
+        for (std::size_t i = 0; i < labels.size(); ++i)
+          labels[i] = static_cast<TopicLabel>(f.payload[2 * i] | f.payload[2 * i + 1] << 8);
+        return labels;
+      }
+    } catch (const DataFileError&) {
+      // A damaged cache entry is recomputed below and overwritten.
+    }
+  }
+  TopicModel model(words, params, seed);
+  learn_batch(model, options);
+  std::vector<TopicLabel> labels(model.labels().begin(), model.labels().end());
+  if (!path.empty()) {
+    std::filesystem::create_directories(cache_dir);
+    CheckedFile f;
+    f.kind = "curio-batch-labels";
+    f.fields = {{"words", std::to_string(labels.size())}, {"key", key}};
+    for (TopicLabel z : labels) {
+      f.payload.push_back(static_cast<unsigned char>(z));
+      f.payload.push_back(static_cast<unsigned char>(z >> 8));
+    }
+    save_checked_file(path, f);
+  }
+  return labels;
+}
+
+}  // namespace curio

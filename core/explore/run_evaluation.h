@@ -1,0 +1,53 @@
+// The end of a run (ALGORITHM.md §4, §7): label the whole map with the model
+// learned on the path (Z_p), and measure it against the human ground truth and
+// the batch labelling Z_b, in bits (MI) and normalised (NMI), per word (the
+// pixels that carry a word) and per cell (each cell's most frequent label).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/batch_learning.h"
+#include "core/model/frozen_labeler.h"
+#include "core/world/generative_world.h"
+
+namespace curio {
+
+// Ground-truth class of every word (kNoLabel where ignored) and of every cell.
+struct GroundTruth {
+  std::vector<TopicLabel> word_class;
+  std::vector<TopicLabel> cell_class;
+  int num_classes = 0;
+  std::vector<std::int32_t> class_values;  // the label-image value of each class
+};
+
+// From a label image (CV_32SC1 of packed values, the map's size): each distinct
+// value is a class; pixels equal to `ignore` are left out. Throws
+// std::invalid_argument if sizes differ or there are more than 65534 classes.
+GroundTruth ground_truth_from_labels(const CellWords& words, const cv::Mat& packed,
+                                     std::optional<std::int32_t> ignore = std::nullopt);
+GroundTruth ground_truth_from_world(const World& world);
+
+struct Agreement {
+  double mi_bits = 0, nmi = 0;
+};
+
+struct RunEvaluation {
+  MapLabels map;                       // Z_p
+  std::optional<Agreement> truth_words, truth_cells, batch_words, batch_cells;
+  std::optional<Agreement> random_truth_words;  // uniformly random labels: the floor
+  std::vector<int> colour_of_topic;    // topic → aligned class (truth, else batch), −1 if none
+};
+
+RunEvaluation evaluate_run(const TopicWordModel& phi, const CellWords& words, const LabelingOptions& labelling,
+                           std::uint64_t seed, const GroundTruth* truth, const std::vector<TopicLabel>* batch);
+
+// Z_b for these words and parameters, computed once and kept in `cache_dir`
+// (no caching if empty) under a key of the words, parameters and seed.
+std::vector<TopicLabel> batch_reference_labels(const std::shared_ptr<const CellWords>& words,
+                                               const TopicModelParams& params, const BatchOptions& options,
+                                               std::uint64_t seed, const std::string& cache_dir);
+
+}  // namespace curio
