@@ -9,7 +9,11 @@ add_executable(curio
   data_paths.cc
   vocab_command.cc
   mosaic_command.cc
-  words_command.cc)
+  words_command.cc
+  map_words.cc
+  explore_command.cc
+  explore_options.cc
+  run_output.cc)
 target_link_libraries(curio PRIVATE curio_core ${OpenCV_LIBS})
 target_include_directories(curio PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(curio PRIVATE ${CURIO_WARNINGS})

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   curio::cli::register_vocab_command(app);
   curio::cli::register_mosaic_command(app);
   curio::cli::register_words_command(app);
+  curio::cli::register_explore_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

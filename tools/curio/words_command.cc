@@ -13,48 +13,36 @@
 #include "core/model/batch_learning.h"
 #include "core/model/frozen_labeler.h"
 #include "tools/curio/commands.h"
-#include "tools/curio/data_paths.h"
 #include "tools/curio/label_image.h"
+#include "tools/curio/map_words.h"
 #include "tools/curio/progress_bar.h"
 
 namespace curio::cli {
 namespace {
 
 struct WordsOptions {
-  std::string map, labels, textons, orb, out;
-  features::WordExtractorConfig config;
-  bool no_orb = false, no_textons = false;
-  int cell_px = 16;
+  std::string map, labels, out;
+  MapWordsOptions words;
   int learn = 0;
   TopicModelParams model;
   int sweeps = 100;
   std::uint64_t seed = 1;
 };
 
-void run_words(WordsOptions o) {
-  o.config.orb = !o.no_orb;
-  o.config.textons = !o.no_textons;
+void run_words(const WordsOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const MapImage map = load_map_image(o.map);
-  features::TextonDictionary textons;
-  features::OrbDictionary orb;
-  features::Dictionaries dicts;
-  if (o.config.textons) dicts.textons = &(textons = features::load_texton_dictionary(o.textons));
-  if (o.config.orb) dicts.orb = &(orb = features::load_orb_dictionary(o.orb));
-  features::ExtractedWords extracted;
-  {
-    ProgressBar bar("extracting words", 100);
-    extracted = features::extract_words(map.bgr, dicts, o.config, [&](double f) { bar.update(static_cast<long>(100 * f)); });
-  }
-  const CellGrid grid(map.bgr.cols, map.bgr.rows, o.cell_px);
-  auto words = std::make_shared<CellWords>(grid, extracted.words, extracted.layout.size());
+  const MapWords loaded = load_map_words(o.map, o.words);
+  const MapImage& map = loaded.image;
+  const features::ExtractedWords& extracted = loaded.extracted;
+  const std::shared_ptr<const CellWords>& words = loaded.words;
+  const CellGrid& grid = words->grid();
   make_output_dir(o.out);
 
   nlohmann::json summary;
   summary["map"] = {{"path", o.map}, {"width", map.bgr.cols}, {"height", map.bgr.rows},
                     {"format", to_string(map.format)}, {"channels", map.source_channels},
                     {"depth_bits", map.source_depth_bits}};
-  summary["cell_px"] = o.cell_px;
+  summary["cell_px"] = o.words.cell_px;
   summary["cells"] = grid.num_cells();
   summary["words"] = words->num_words();
   summary["vocabulary"] = extracted.layout.size();
@@ -81,19 +69,11 @@ void run_words(WordsOptions o) {
     const auto cells = cell_majority_labels(*words, model.labels(), o.learn);
     std::vector<int> colours;
     if (!o.labels.empty()) {
-      const cv::Mat truth = load_label_image(o.labels);
-      if (truth.cols != map.bgr.cols || truth.rows != map.bgr.rows)
-        throw std::runtime_error("the label image is " + std::to_string(truth.cols) + "x" + std::to_string(truth.rows) +
-                                 " but the map is " + std::to_string(map.bgr.cols) + "x" + std::to_string(map.bgr.rows));
-      std::map<std::int32_t, std::uint16_t> classes;
-      std::vector<std::uint16_t> word_truth(words->num_words());
-      for (std::uint32_t i = 0; i < words->num_words(); ++i) {
-        const std::int32_t v = truth.at<std::int32_t>(words->y(i), words->x(i));
-        word_truth[i] = classes.try_emplace(v, static_cast<std::uint16_t>(classes.size())).first->second;
-      }
+      const GroundTruth truth = load_ground_truth(o.labels, *words, std::nullopt);
+      const std::vector<std::uint16_t>& word_truth = truth.word_class;
       const auto agreement = compare_labellings(model.labels(), std::span<const std::uint16_t>(word_truth));
       summary["words_vs_labels"] = {{"mi_bits", agreement.mutual_information}, {"nmi", agreement.nmi}};
-      colours = align_topics(model.labels(), o.learn, word_truth, static_cast<int>(classes.size()));
+      colours = align_topics(model.labels(), o.learn, word_truth, std::max(1, truth.num_classes));
       std::printf("NMI of the learned word labels against %s: %.3f (MI %.3f bits)\n", o.labels.c_str(), agreement.nmi,
                   agreement.mutual_information);
     }
@@ -111,23 +91,9 @@ void run_words(WordsOptions o) {
 void register_words_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("words", "Extract a map's visual words; optionally learn its terrain topics");
   auto o = std::make_shared<WordsOptions>();
-  o->textons = default_texton_dictionary_path();
-  o->orb = default_orb_dictionary_path();
   cmd->add_option("--map", o->map, "map image (PNG, JPEG or TIFF)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--labels", o->labels, "ground-truth label image of the same size")->check(CLI::ExistingFile);
-  cmd->add_option("--textons", o->textons, "texton dictionary")->capture_default_str();
-  cmd->add_option("--orb", o->orb, "ORB dictionary")->capture_default_str();
-  cmd->add_flag("--no-orb", o->no_orb, "disable ORB words");
-  cmd->add_flag("--no-textons", o->no_textons, "disable texton words");
-  cmd->add_flag("--hue", o->config.hue, "add hue words");
-  cmd->add_flag("--intensity", o->config.intensity, "add intensity words");
-  cmd->add_option("--texton-stride", o->config.texton_stride, "texton pixel step (0: 1 up to 4 MP, else 2)")
-      ->check(CLI::Range(0, 64))
-      ->capture_default_str();
-  cmd->add_option("--orb-density", o->config.orb_keypoints_per_megapixel, "ORB keypoints per megapixel")
-      ->check(CLI::Range(1.0, 1e6))
-      ->capture_default_str();
-  cmd->add_option("--cell-px", o->cell_px, "cell side in pixels")->check(CLI::Range(1, 4096))->capture_default_str();
+  add_map_words_options(*cmd, o->words);
   cmd->add_option("--learn", o->learn, "learn this many topics in batch (0: skip)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->add_option("--alpha", o->model.alpha, "model alpha")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--beta", o->model.beta, "model beta")->check(CLI::PositiveNumber)->capture_default_str();
