@@ -29,6 +29,7 @@ add_library(curio_core
   explore/planner.cc
   explore/exploration.cc
   explore/run_evaluation.cc
+  explore/sweep.cc
   features/nearest_centre_portable.cc
   features/texton_filter_bank.cc
   features/dictionaries.cc

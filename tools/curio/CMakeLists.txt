@@ -13,7 +13,10 @@ add_executable(curio
   map_words.cc
   explore_command.cc
   explore_options.cc
-  run_output.cc)
+  run_output.cc
+  sweep_command.cc
+  sweep_table.cc
+  line_chart.cc)
 target_link_libraries(curio PRIVATE curio_core ${OpenCV_LIBS})
 target_include_directories(curio PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(curio PRIVATE ${CURIO_WARNINGS})

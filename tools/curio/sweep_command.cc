@@ -1,0 +1,133 @@
+// `curio sweep` and `curio sweep-merge`: the paper's experiment — planners ×
+// path lengths × restarts over maps — on all cores or split into shards for a
+// job array, with the table of runs and the plots of MI against path length.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "tools/curio/commands.h"
+#include "tools/curio/explore_options.h"
+#include "tools/curio/map_words.h"
+#include "tools/curio/progress_bar.h"
+#include "tools/curio/sweep_table.h"
+
+namespace curio::cli {
+namespace {
+
+struct SweepCommand {
+  std::vector<std::string> maps, labels;
+  MapWordsOptions words;
+  ExploreOptions explore;
+  std::vector<std::string> planners = {"random-walk", "stochastic-coverage", "word-perplexity", "topic-perplexity"};
+  std::vector<int> lengths = {20, 40, 80, 160, 320};
+  int restarts = 20;
+  std::uint64_t seed = 1;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::string shard, out;
+};
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const std::size_t i = std::stoul(text.substr(0, slash)), n = std::stoul(text.substr(slash + 1));
+      if (n > 0 && i < n) return {i, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument("--shard expects i/n with 0 <= i < n (e.g. 3/16), got '" + text + "'");
+}
+
+void run(const SweepCommand& o) {
+  if (!o.labels.empty() && o.labels.size() != o.maps.size())
+    throw std::invalid_argument("give one --labels per --map (or none): " + std::to_string(o.maps.size()) + " maps, " +
+                                std::to_string(o.labels.size()) + " label images");
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepSpec spec;
+  spec.planners = o.planners;
+  spec.lengths = o.lengths;
+  spec.restarts = o.restarts;
+  spec.seed = o.seed;
+  spec.labelling = o.explore.labelling_options();
+  spec.validate();
+
+  std::vector<SweepMap> maps;
+  for (std::size_t m = 0; m < o.maps.size(); ++m) {
+    std::fprintf(stderr, "map %s\n", o.maps[m].c_str());
+    MapWords loaded = load_map_words(o.maps[m], o.words);
+    SweepMap map;
+    map.name = std::filesystem::path(o.maps[m]).stem().string();
+    map.words = loaded.words;
+    if (!o.labels.empty()) map.truth = load_ground_truth(o.labels[m], *map.words, std::nullopt);
+    if (m == 0) spec.base = o.explore.params(map.words->grid());
+    if (o.explore.batch)
+      map.batch = batch_reference_labels(map.words, spec.base.model, o.explore.batch_options(), o.seed,
+                                         o.explore.batch_cache);
+    maps.push_back(std::move(map));
+  }
+  std::vector<SweepJob> jobs = sweep_jobs(spec, maps.size());
+  std::string table_name = "runs.csv";
+  if (!o.shard.empty()) {
+    const auto [i, n] = parse_shard(o.shard);
+    jobs = shard_of(jobs, i, n);
+    table_name = "runs-shard-" + std::to_string(i) + "-of-" + std::to_string(n) + ".csv";
+  }
+  std::vector<SweepResult> results;
+  {
+    ProgressBar bar("sweep runs", static_cast<long>(jobs.size()));
+    results = run_sweep(spec, maps, jobs, o.threads, [&](std::size_t done, std::size_t) { bar.update(static_cast<long>(done)); });
+  }
+  make_output_dir(o.out);
+  const CsvTable table = sweep_table(results);
+  write_csv(o.out + "/" + table_name, table);
+  if (o.shard.empty()) write_sweep_plots(o.out, table);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json info = {{"maps", o.maps}, {"labels", o.labels}, {"planners", o.planners}, {"lengths", o.lengths},
+                         {"restarts", o.restarts}, {"seed", o.seed}, {"shard", o.shard}, {"jobs", jobs.size()},
+                         {"threads", o.threads}, {"seconds", seconds},
+                         {"parameters", o.explore.to_json(spec.base)}};
+  std::ofstream(o.out + "/" + table_name.substr(0, table_name.size() - 4) + ".json") << info.dump(2) << '\n';
+  std::printf("%zu runs (%zu rows) in %.1fs; wrote %s/%s%s\n", jobs.size(), results.size(), seconds, o.out.c_str(),
+              table_name.c_str(), o.shard.empty() ? " and mi_vs_{truth,batch}.{png,svg}" : "");
+}
+
+}  // namespace
+
+void register_sweep_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep", "Run the paper's experiment: planners x path lengths x restarts over maps");
+  auto o = std::make_shared<SweepCommand>();
+  cmd->add_option("--map", o->maps, "map images (repeat for several maps)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--labels", o->labels, "ground-truth label images, one per map")->check(CLI::ExistingFile);
+  cmd->add_option("--planners", o->planners, "planners to compare")->delimiter(',')->capture_default_str();
+  cmd->add_option("--lengths", o->lengths, "path lengths")->delimiter(',')->capture_default_str();
+  cmd->add_option("--restarts", o->restarts, "random restarts per planner")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--seed", o->seed, "sweep seed (restart r uses the same start for every planner)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1u, 1024u))->capture_default_str();
+  cmd->add_option("--shard", o->shard, "run only shard i of n (i/n), e.g. a job array's index");
+  add_map_words_options(*cmd, o->words);
+  add_explore_options(*cmd, o->explore, /*single_run=*/false);
+  cmd->add_option("--out", o->out, "output directory")->required();
+  cmd->callback([o] { run(*o); });
+
+  auto* merge = app.add_subcommand("sweep-merge", "Merge sharded sweep tables and draw the plots");
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  merge->add_option("--inputs", *inputs, "shard tables (runs-shard-*.csv)")->required()->check(CLI::ExistingFile);
+  merge->add_option("--out", *out, "output directory")->required();
+  merge->callback([inputs, out] {
+    std::vector<CsvTable> tables;
+    for (const auto& p : *inputs) tables.push_back(read_csv(p));
+    const CsvTable merged = merge_tables(tables);
+    make_output_dir(*out);
+    write_csv(*out + "/runs.csv", merged);
+    write_sweep_plots(*out, merged);
+    std::printf("merged %zu tables (%zu rows) into %s/runs.csv and mi_vs_{truth,batch}.{png,svg}\n", tables.size(),
+                merged.size() - 1, out->c_str());
+  });
+}
+
+}  // namespace curio::cli
