@@ -7,3 +7,7 @@ add_executable(curio_bench_words words_bench.cc)
 target_link_libraries(curio_bench_words PRIVATE curio_core benchmark::benchmark)
 target_compile_options(curio_bench_words PRIVATE ${CURIO_WARNINGS})
 target_compile_definitions(curio_bench_words PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(curio_bench_exploration exploration_bench.cc)
+target_link_libraries(curio_bench_exploration PRIVATE curio_core benchmark::benchmark)
+target_compile_options(curio_bench_exploration PRIVATE ${CURIO_WARNINGS})

@@ -62,7 +62,8 @@ void run(const SweepCommand& o) {
     SweepMap map;
     map.name = std::filesystem::path(o.maps[m]).stem().string();
     map.words = loaded.words;
-    if (!o.labels.empty()) map.truth = load_ground_truth(o.labels[m], *map.words, std::nullopt);
+    if (!o.labels.empty() && o.labels[m] != "none")
+      map.truth = load_ground_truth(o.labels[m], *map.words, std::nullopt);
     if (m == 0) spec.base = o.explore.params(map.words->grid());
     if (o.explore.batch)
       map.batch = batch_reference_labels(map.words, spec.base.model, o.explore.batch_options(), o.seed,
@@ -101,7 +102,7 @@ void register_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "Run the paper's experiment: planners x path lengths x restarts over maps");
   auto o = std::make_shared<SweepCommand>();
   cmd->add_option("--map", o->maps, "map images (repeat for several maps)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--labels", o->labels, "ground-truth label images, one per map")->check(CLI::ExistingFile);
+  cmd->add_option("--labels", o->labels, "ground-truth label images, one per map ('none' for a map without)");
   cmd->add_option("--planners", o->planners, "planners to compare")->delimiter(',')->capture_default_str();
   cmd->add_option("--lengths", o->lengths, "path lengths")->delimiter(',')->capture_default_str();
   cmd->add_option("--restarts", o->restarts, "random restarts per planner")->check(CLI::Range(1, 100000))->capture_default_str();
