@@ -7,21 +7,43 @@
 namespace curio {
 namespace {
 
+// Maps label values to 0, 1, 2, ... in order of first appearance.
+class Reindex {
+ public:
+  explicit Reindex(bool small_values) : dense_(small_values ? 65536 : 0, kUnset) {}
+  std::uint32_t operator()(std::uint32_t value) {
+    if (!dense_.empty()) {
+      std::uint32_t& slot = dense_[value];
+      if (slot == kUnset) slot = count_++;
+      return slot;
+    }
+    return sparse_.try_emplace(value, count_).second ? count_++ : sparse_[value];
+  }
+  std::size_t size() const { return count_; }
+
+ private:
+  static constexpr std::uint32_t kUnset = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> dense_;
+  std::unordered_map<std::uint32_t, std::uint32_t> sparse_;
+  std::uint32_t count_ = 0;
+};
+
 template <typename T>
 LabelAgreement compare(std::span<const T> a, std::span<const T> b, std::uint32_t ignore) {
   if (a.size() != b.size())
     throw std::invalid_argument("labellings differ in length: " + std::to_string(a.size()) + " vs " +
                                 std::to_string(b.size()));
-  // Dense re-indexing keeps the contingency table small whatever the label values.
-  std::unordered_map<std::uint32_t, std::uint32_t> index_a, index_b;
+  // Dense re-indexing keeps the contingency table small whatever the label
+  // values; 16-bit labels use a direct table (this runs over millions of words).
+  Reindex index_a(sizeof(T) <= 2), index_b(sizeof(T) <= 2);
   std::vector<std::uint32_t> ia, ib;
   ia.reserve(a.size());
   ib.reserve(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::uint32_t x = a[i], y = b[i];
     if (x == ignore || y == ignore) continue;
-    ia.push_back(index_a.try_emplace(x, static_cast<std::uint32_t>(index_a.size())).first->second);
-    ib.push_back(index_b.try_emplace(y, static_cast<std::uint32_t>(index_b.size())).first->second);
+    ia.push_back(index_a(x));
+    ib.push_back(index_b(y));
   }
   LabelAgreement out;
   out.items = ia.size();
