@@ -27,6 +27,7 @@ find_package(CLI11 CONFIG QUIET)
 
 add_subdirectory(core)
 add_subdirectory(tools/curio)
+add_subdirectory(server)
 
 if(CURIO_BUILD_TESTS)
   enable_testing()

@@ -29,3 +29,10 @@ add_test(NAME curio_words_cli
 curio_test(core_explore_test core/exploration_test.cc core/sweep_test.cc)
 add_test(NAME curio_explore_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/curio_explore_cli_test.sh $<TARGET_FILE:curio> ${PROJECT_SOURCE_DIR})
+
+function(curio_server_test name)
+  curio_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE curio_server_lib)
+  target_compile_definitions(${name} PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc)

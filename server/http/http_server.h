@@ -1,0 +1,43 @@
+// The HTTP side of curio-server: accepts connections on one io_context and
+// serves each with keep-alive, a per-route body limit read from the request
+// line before the body, header and idle limits. Handlers only build
+// responses; anything slow belongs on the worker pool.
+#pragma once
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <chrono>
+#include <functional>
+#include <memory>
+
+#include "server/http/router.h"
+#include "server/http/static_files.h"
+
+namespace curio::server {
+
+struct HttpLimits {
+  std::size_t max_header_bytes = 16 * 1024;
+  std::chrono::seconds idle_timeout{30};
+  std::size_t max_connections = 1024;
+};
+
+// Called once per finished request, for metrics: route-independent latency.
+using RequestObserver = std::function<void(http::verb, unsigned status, double seconds)>;
+
+class HttpServer {
+ public:
+  HttpServer(boost::asio::io_context& io, const boost::asio::ip::tcp::endpoint& endpoint, const Router& api,
+             const StaticFiles* static_files, HttpLimits limits, RequestObserver observer = {});
+  ~HttpServer();
+  void start();
+  void stop();  // closes the acceptor; open connections finish their request
+  unsigned short port() const;
+  std::size_t open_connections() const;
+
+  struct State;  // shared with the connections, which may outlive a stop()
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
+}  // namespace curio::server

@@ -1,0 +1,156 @@
+#include "server/app/map_service.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/core/test_data.h"
+
+namespace curio::server {
+namespace {
+
+std::string png(int w, int h, int type = CV_8UC3) {
+  cv::Mat m(h, w, type);
+  cv::randu(m, 0, 255);
+  std::vector<unsigned char> out;
+  cv::imencode(".png", m, out);
+  return {out.begin(), out.end()};
+}
+
+Request request(http::verb method, const std::string& target, std::string body = "") {
+  Request r{method, target, 11};
+  r.body() = std::move(body);
+  r.prepare_payload();
+  return r;
+}
+
+nlohmann::json body_json(const Response& r) { return nlohmann::json::parse(r.body()); }
+
+class MapServiceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) / ("store-" + std::to_string(::getpid()) + "-" +
+                                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    open();
+  }
+  void TearDown() override {
+    close();
+    std::filesystem::remove_all(dir_);
+  }
+  void open() {
+    store_ = std::make_unique<MapStore>(dir_);
+    pool_ = std::make_unique<boost::asio::thread_pool>(2);
+    ServiceLimits limits;
+    limits.image.max_pixels = 4'000'000;
+    service_ = std::make_unique<MapService>(*store_, *pool_,
+                                            features::load_texton_dictionary(testing::texton_dictionary()),
+                                            features::load_orb_dictionary(testing::orb_dictionary()), limits);
+    router_ = Router();
+    service_->register_routes(router_);
+  }
+  void close() {
+    if (service_) service_->wait_idle();
+    service_.reset();
+    if (pool_) pool_->join();
+    pool_.reset();
+    store_.reset();
+  }
+  Response call(http::verb m, const std::string& target, std::string body = "") {
+    return router_.handle(request(m, target, std::move(body)));
+  }
+
+  std::filesystem::path dir_;
+  std::unique_ptr<MapStore> store_;
+  std::unique_ptr<boost::asio::thread_pool> pool_;
+  std::unique_ptr<MapService> service_;
+  Router router_;
+};
+
+TEST_F(MapServiceTest, UploadExtractsWordsInTheBackground) {
+  const std::string image = png(96, 64);
+  const Response created = call(http::verb::post, "/api/maps?name=test%20map", image);
+  ASSERT_EQ(created.result(), http::status::accepted) << created.body();
+  const auto id = body_json(created)["id"].get<int>();
+  EXPECT_EQ(created[http::field::location], "/api/maps/" + std::to_string(id));
+  service_->wait_idle();
+  const auto map = body_json(call(http::verb::get, "/api/maps/" + std::to_string(id)));
+  EXPECT_EQ(map["name"], "test map");
+  EXPECT_EQ(map["status"], "ready");
+  EXPECT_EQ(map["width"], 96);
+  EXPECT_GT(map["words"].get<int>(), 96 * 64 - 1);
+  EXPECT_EQ(map["words_summary"]["vocabulary"], 6000);
+  ASSERT_NE(service_->words(id), nullptr);
+  EXPECT_EQ(call(http::verb::get, "/api/maps/" + std::to_string(id) + "/image").body(), image);
+  EXPECT_EQ(call(http::verb::get, "/api/maps/" + std::to_string(id) + "/thumbnail")[http::field::content_type], "image/png");
+  EXPECT_EQ(body_json(call(http::verb::get, "/api/maps"))["maps"].size(), 1u);
+}
+
+TEST_F(MapServiceTest, BadUploadsGetTheDocumentedProblems) {
+  EXPECT_EQ(call(http::verb::post, "/api/maps", png(8, 8)).result(), http::status::bad_request);  // no name
+  EXPECT_EQ(call(http::verb::post, "/api/maps?name=x", "").result(), http::status::unprocessable_entity);
+  EXPECT_EQ(call(http::verb::post, "/api/maps?name=x", "GIF89a....").result(), http::status::unsupported_media_type);
+  std::string corrupt = png(8, 8).substr(0, 20);
+  EXPECT_EQ(call(http::verb::post, "/api/maps?name=x", corrupt).result(), http::status::unprocessable_entity);
+  const Response big = call(http::verb::post, "/api/maps?name=x", png(3000, 2000, CV_8UC1));
+  EXPECT_EQ(big.result(), http::status::payload_too_large);
+  EXPECT_NE(body_json(big)["detail"].get<std::string>().find("3000x2000"), std::string::npos);
+  EXPECT_EQ(call(http::verb::get, "/api/maps/77").result(), http::status::not_found);
+  EXPECT_EQ(call(http::verb::get, "/api/maps/abc").result(), http::status::not_found);
+  EXPECT_TRUE(body_json(call(http::verb::get, "/api/maps"))["maps"].empty());  // nothing stored
+}
+
+TEST_F(MapServiceTest, CorruptImageDataFailsExtractionWithAReason) {
+  std::string bytes = png(64, 64);
+  for (std::size_t i = 60; i < bytes.size() - 20; ++i) bytes[i] = static_cast<char>(i * 7);
+  const auto id = body_json(call(http::verb::post, "/api/maps?name=broken", bytes))["id"].get<int>();
+  service_->wait_idle();
+  const auto map = body_json(call(http::verb::get, "/api/maps/" + std::to_string(id)));
+  EXPECT_EQ(map["status"], "failed");
+  EXPECT_FALSE(map["error"].get<std::string>().empty());
+}
+
+TEST_F(MapServiceTest, LabelsMustMatchTheMapSize) {
+  const auto id = body_json(call(http::verb::post, "/api/maps?name=m", png(40, 30)))["id"].get<int>();
+  const std::string labels = "/api/maps/" + std::to_string(id) + "/labels";
+  EXPECT_EQ(call(http::verb::put, labels, png(41, 30, CV_8UC1)).result(), http::status::unprocessable_entity);
+  const Response ok = call(http::verb::put, labels, png(40, 30, CV_8UC1));
+  EXPECT_EQ(ok.result(), http::status::ok);
+  EXPECT_TRUE(body_json(ok)["has_labels"].get<bool>());
+}
+
+TEST_F(MapServiceTest, DeleteRemovesTheMap) {
+  const auto id = body_json(call(http::verb::post, "/api/maps?name=m", png(40, 30)))["id"].get<int>();
+  service_->wait_idle();
+  EXPECT_EQ(call(http::verb::delete_, "/api/maps/" + std::to_string(id)).result(), http::status::no_content);
+  EXPECT_EQ(call(http::verb::get, "/api/maps/" + std::to_string(id)).result(), http::status::not_found);
+  EXPECT_EQ(service_->words(id), nullptr);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "maps" / std::to_string(id)));
+}
+
+TEST_F(MapServiceTest, RestartKeepsMapsAndRecomputesTheirWords) {
+  const auto id = body_json(call(http::verb::post, "/api/maps?name=kept", png(48, 48)))["id"].get<int>();
+  service_->wait_idle();
+  const auto words_before = service_->words(id)->num_words();
+  close();
+  open();
+  const auto map = body_json(call(http::verb::get, "/api/maps/" + std::to_string(id)));
+  EXPECT_EQ(map["name"], "kept");
+  EXPECT_EQ(map["status"], "ready");
+  service_->resume_pending();
+  service_->wait_idle();
+  ASSERT_NE(service_->words(id), nullptr);
+  EXPECT_EQ(service_->words(id)->num_words(), words_before);
+}
+
+TEST_F(MapServiceTest, PlannersAndHealthAnswer) {
+  const auto planners = body_json(call(http::verb::get, "/api/planners"))["planners"];
+  ASSERT_EQ(planners.size(), 5u);
+  EXPECT_EQ(planners[3]["name"], "topic-perplexity");
+  EXPECT_EQ(planners[3]["params"][0]["name"], "min_d2");
+  EXPECT_EQ(body_json(call(http::verb::get, "/api/health"))["status"], "ok");
+  EXPECT_NE(call(http::verb::get, "/api/metrics").body().find("curio_maps_ready"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace curio::server

@@ -1,0 +1,113 @@
+#include "server/http/router.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "server/http/static_files.h"
+
+namespace curio::server {
+namespace {
+
+Request request(http::verb method, const std::string& target, std::string body = "") {
+  Request r{method, target, 11};
+  r.body() = std::move(body);
+  r.prepare_payload();
+  return r;
+}
+
+nlohmann::json body_json(const Response& r) { return nlohmann::json::parse(r.body()); }
+
+TEST(Router, MatchesPatternsAndDecodesQueries) {
+  Router router;
+  router.add(http::verb::get, "/api/maps/{id}/image", [](const Request&, const RouteMatch& m) {
+    return json_response(http::status::ok, {{"id", m.params.at("id")}, {"size", m.query.at("size")}});
+  });
+  const Response r = router.handle(request(http::verb::get, "/api/maps/42/image?size=big%20one"));
+  EXPECT_EQ(r.result(), http::status::ok);
+  EXPECT_EQ(body_json(r)["id"], "42");
+  EXPECT_EQ(body_json(r)["size"], "big one");
+}
+
+TEST(Router, UnknownPathsAndMethodsGetProblems) {
+  Router router;
+  router.add(http::verb::get, "/api/health", [](const Request&, const RouteMatch&) {
+    return json_response(http::status::ok, {{"status", "ok"}});
+  });
+  const Response missing = router.handle(request(http::verb::get, "/api/nope"));
+  EXPECT_EQ(missing.result(), http::status::not_found);
+  EXPECT_EQ(missing[http::field::content_type], "application/problem+json");
+  EXPECT_EQ(body_json(missing)["status"], 404);
+  const Response wrong = router.handle(request(http::verb::delete_, "/api/health"));
+  EXPECT_EQ(wrong.result(), http::status::method_not_allowed);
+  EXPECT_NE(body_json(wrong)["detail"].get<std::string>().find("DELETE"), std::string::npos);
+}
+
+TEST(Router, HandlerProblemsAndFailuresBecomeProblemResponses) {
+  Router router;
+  router.add(http::verb::get, "/a", [](const Request&, const RouteMatch&) -> Response {
+    throw HttpProblem{http::status::conflict, "Busy", "try later"};
+  });
+  router.add(http::verb::get, "/b", [](const Request&, const RouteMatch&) -> Response {
+    throw std::runtime_error("disk on fire");
+  });
+  EXPECT_EQ(router.handle(request(http::verb::get, "/a")).result(), http::status::conflict);
+  const Response b = router.handle(request(http::verb::get, "/b"));
+  EXPECT_EQ(b.result(), http::status::internal_server_error);
+  EXPECT_NE(body_json(b)["detail"].get<std::string>().find("disk on fire"), std::string::npos);
+}
+
+TEST(Router, BodyLimitsArePerRoute) {
+  Router router;
+  const auto ok = [](const Request&, const RouteMatch&) { return json_response(http::status::ok, {}); };
+  router.add(http::verb::post, "/api/maps", ok, 1 << 20);
+  router.add(http::verb::get, "/api/maps", ok);
+  EXPECT_EQ(router.body_limit(http::verb::post, "/api/maps?name=x"), 1u << 20);
+  EXPECT_EQ(router.body_limit(http::verb::get, "/api/maps"), 64u * 1024);
+  EXPECT_EQ(router.body_limit(http::verb::post, "/elsewhere"), 0u);
+}
+
+TEST(UrlDecode, HandlesEscapesAndMalformedInput) {
+  EXPECT_EQ(url_decode("a%2Fb+c"), "a/b c");
+  EXPECT_EQ(url_decode("100%"), "100%");
+  EXPECT_EQ(url_decode("%zz"), "%zz");
+}
+
+class StaticFilesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = std::filesystem::path(::testing::TempDir()) / "static-root";
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(root_ / "js");
+    std::ofstream(root_ / "index.html") << "<h1>hi</h1>";
+    std::ofstream(root_ / "js" / "app.js") << "let x = 1;";
+    std::ofstream(root_.parent_path() / "secret.txt") << "TOP-SECRET-CONTENT";
+    std::filesystem::remove(root_ / "link");
+    std::filesystem::create_symlink(root_.parent_path() / "secret.txt", root_ / "link");
+  }
+  std::filesystem::path root_;
+};
+
+TEST_F(StaticFilesTest, ServesFilesWithTheirTypes) {
+  const StaticFiles files(root_);
+  const Response index = files.serve(request(http::verb::get, "/"));
+  EXPECT_EQ(index.result(), http::status::ok);
+  EXPECT_EQ(index.body(), "<h1>hi</h1>");
+  EXPECT_EQ(index[http::field::content_type], "text/html; charset=utf-8");
+  EXPECT_EQ(files.serve(request(http::verb::get, "/js/app.js"))[http::field::content_type],
+            "text/javascript; charset=utf-8");
+}
+
+TEST_F(StaticFilesTest, NeverEscapesTheRoot) {
+  const StaticFiles files(root_);
+  for (const char* target : {"/../secret.txt", "/js/../../secret.txt", "/%2e%2e/secret.txt", "/js/%2E%2E/%2E%2E/secret.txt",
+                             "/link", "/..%2fsecret.txt", "/js/..%5c..%5csecret.txt", "/%00index.html", "/nope.html"}) {
+    const Response r = files.serve(request(http::verb::get, target));
+    EXPECT_EQ(r.result(), http::status::not_found) << target;
+    EXPECT_EQ(r.body().find("TOP-SECRET-CONTENT"), std::string::npos) << target;
+  }
+}
+
+}  // namespace
+}  // namespace curio::server
