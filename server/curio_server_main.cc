@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   app.add_option("--demo-data", demo_data, "where scripts/fetch-data.sh put the imagery")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   limits.max_upload_bytes = upload_mib << 20;
+  limits.openapi_path = CURIO_SOURCE_DIR "/api/openapi.yaml";
 
   try {
     namespace net = boost::asio;

@@ -169,6 +169,12 @@ void MapService::register_routes(Router& router) {
   router.add(http::verb::get, "/api/metrics", [this](const Request&, const RouteMatch&) {
     return bytes_response(http::status::ok, metrics_text(), "text/plain; version=0.0.4");
   });
+  router.add(http::verb::get, "/api/openapi.yaml", [this](const Request&, const RouteMatch&) {
+    const std::string text = read_file(limits_.openapi_path);
+    if (text.empty())
+      throw HttpProblem{http::status::not_found, "No API document", "this server was started without api/openapi.yaml"};
+    return bytes_response(http::status::ok, text, "application/yaml");
+  });
   router.add(http::verb::get, "/api/planners", [](const Request&, const RouteMatch&) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& p : planner_catalogue()) {

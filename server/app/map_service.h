@@ -22,6 +22,7 @@ struct ServiceLimits {
   std::size_t max_upload_bytes = std::size_t{256} << 20;  // 256 MiB
   ImageLimits image;
   int cell_px = 16;
+  std::string openapi_path;  // api/openapi.yaml, served at /api/openapi.yaml
 };
 
 struct ServiceMetrics {

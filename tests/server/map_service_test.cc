@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "tests/core/test_data.h"
 
@@ -43,6 +45,7 @@ class MapServiceTest : public ::testing::Test {
     pool_ = std::make_unique<boost::asio::thread_pool>(2);
     ServiceLimits limits;
     limits.image.max_pixels = 4'000'000;
+    limits.openapi_path = testing::source_dir() + "/api/openapi.yaml";
     service_ = std::make_unique<MapService>(*store_, *pool_,
                                             features::load_texton_dictionary(testing::texton_dictionary()),
                                             features::load_orb_dictionary(testing::orb_dictionary()), limits);
@@ -150,6 +153,29 @@ TEST_F(MapServiceTest, PlannersAndHealthAnswer) {
   EXPECT_EQ(planners[3]["params"][0]["name"], "min_d2");
   EXPECT_EQ(body_json(call(http::verb::get, "/api/health"))["status"], "ok");
   EXPECT_NE(call(http::verb::get, "/api/metrics").body().find("curio_maps_ready"), std::string::npos);
+}
+
+// The API document and the router agree: every documented path answers (not
+// 404), and every route the service registers is documented.
+TEST_F(MapServiceTest, OpenApiDocumentMatchesTheRoutes) {
+  const Response doc = call(http::verb::get, "/api/openapi.yaml");
+  ASSERT_EQ(doc.result(), http::status::ok);
+  std::vector<std::string> documented;
+  std::istringstream lines(doc.body());
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("  /api/", 0) == 0 && line.back() == ':') documented.push_back(line.substr(2, line.size() - 3));
+  EXPECT_GE(documented.size(), 8u);
+  for (std::string path : documented) {
+    const auto brace = path.find("{id}");
+    if (brace != std::string::npos) path.replace(brace, 4, "999");
+    const Response r = call(http::verb::get, path);
+    if (r.result() == http::status::not_found) {
+      EXPECT_NE(nlohmann::json::parse(r.body())["title"], "Not found") << path << " is documented but not routed";
+    }
+  }
+  for (const char* routed : {"/api/health", "/api/metrics", "/api/planners", "/api/maps", "/api/maps/{id}",
+                             "/api/maps/{id}/labels", "/api/maps/{id}/image", "/api/maps/{id}/thumbnail"})
+    EXPECT_NE(std::find(documented.begin(), documented.end(), routed), documented.end()) << routed << " undocumented";
 }
 
 }  // namespace
