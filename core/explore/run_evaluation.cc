@@ -17,22 +17,6 @@ Agreement agree(std::span<const TopicLabel> a, std::span<const TopicLabel> b) {
   return {r.mutual_information, r.nmi};
 }
 
-std::vector<TopicLabel> cell_majority(const CellWords& words, std::span<const TopicLabel> word_labels, int classes) {
-  std::vector<TopicLabel> out(words.num_cells(), kNoLabel);
-  std::vector<std::uint32_t> hist(classes);
-  for (CellId c = 0; c < words.num_cells(); ++c) {
-    std::fill(hist.begin(), hist.end(), 0);
-    bool any = false;
-    for (std::uint32_t i = words.begin(c); i < words.end(c); ++i)
-      if (word_labels[i] != kNoLabel) {
-        ++hist[word_labels[i]];
-        any = true;
-      }
-    if (any) out[c] = static_cast<TopicLabel>(std::max_element(hist.begin(), hist.end()) - hist.begin());
-  }
-  return out;
-}
-
 }  // namespace
 
 GroundTruth ground_truth_from_labels(const CellWords& words, const cv::Mat& packed, std::optional<std::int32_t> ignore) {
@@ -57,7 +41,7 @@ GroundTruth ground_truth_from_labels(const CellWords& words, const cv::Mat& pack
   t.num_classes = static_cast<int>(classes.size());
   t.class_values.resize(classes.size());
   for (const auto& [value, index] : classes) t.class_values[index] = value;
-  t.cell_class = cell_majority(words, t.word_class, std::max(1, t.num_classes));
+  t.cell_class = cell_majority_labels(words, t.word_class, std::max(1, t.num_classes));
   return t;
 }
 
@@ -85,7 +69,7 @@ RunEvaluation evaluate_run(const TopicWordModel& phi, const CellWords& words, co
     e.colour_of_topic = align_topics(zp, phi.num_topics, truth->word_class, std::max(1, truth->num_classes));
   }
   if (batch) {
-    const auto batch_cells = cell_majority(words, *batch, phi.num_topics);
+    const auto batch_cells = cell_majority_labels(words, *batch, phi.num_topics);
     e.batch_words = agree(zp, *batch);
     e.batch_cells = agree(zp_cells, batch_cells);
     if (!truth) e.colour_of_topic = align_topics(zp, phi.num_topics, *batch, phi.num_topics);

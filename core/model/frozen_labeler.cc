@@ -78,10 +78,14 @@ std::vector<TopicLabel> cell_majority_labels(const CellWords& words, std::span<c
   std::vector<TopicLabel> cells(words.num_cells(), kNoLabel);
   std::vector<std::uint32_t> hist(num_topics);
   for (CellId c = 0; c < words.num_cells(); ++c) {
-    if (words.count(c) == 0) continue;
     std::fill(hist.begin(), hist.end(), 0);
-    for (std::uint32_t i = words.begin(c); i < words.end(c); ++i) ++hist[word_labels[i]];
-    cells[c] = static_cast<TopicLabel>(std::max_element(hist.begin(), hist.end()) - hist.begin());
+    bool any = false;
+    for (std::uint32_t i = words.begin(c); i < words.end(c); ++i)
+      if (word_labels[i] != kNoLabel) {
+        ++hist[word_labels[i]];
+        any = true;
+      }
+    if (any) cells[c] = static_cast<TopicLabel>(std::max_element(hist.begin(), hist.end()) - hist.begin());
   }
   return cells;
 }

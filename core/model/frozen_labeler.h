@@ -30,7 +30,8 @@ struct LabelingOptions {
 MapLabels label_with_frozen_model(const TopicWordModel& model, const CellWords& words, const LabelingOptions& options,
                                   std::uint64_t seed);
 
-// The most frequent label of each cell (ties to the smaller label).
+// The most frequent label of each cell (ties to the smaller label); words
+// labelled kNoLabel are left out, and a cell without labelled words gets kNoLabel.
 std::vector<TopicLabel> cell_majority_labels(const CellWords& words, std::span<const TopicLabel> word_labels,
                                              int num_topics);
 

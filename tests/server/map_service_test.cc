@@ -1,4 +1,5 @@
 #include "server/app/map_service.h"
+#include "tests/server/http_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -19,14 +20,8 @@ std::string png(int w, int h, int type = CV_8UC3) {
   return {out.begin(), out.end()};
 }
 
-Request request(http::verb method, const std::string& target, std::string body = "") {
-  Request r{method, target, 11};
-  r.body() = std::move(body);
-  r.prepare_payload();
-  return r;
-}
-
-nlohmann::json body_json(const Response& r) { return nlohmann::json::parse(r.body()); }
+using curio::testing::body_json;
+using curio::testing::request;
 
 class MapServiceTest : public ::testing::Test {
  protected:

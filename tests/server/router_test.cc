@@ -1,4 +1,5 @@
 #include "server/http/router.h"
+#include "tests/server/http_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -10,14 +11,8 @@
 namespace curio::server {
 namespace {
 
-Request request(http::verb method, const std::string& target, std::string body = "") {
-  Request r{method, target, 11};
-  r.body() = std::move(body);
-  r.prepare_payload();
-  return r;
-}
-
-nlohmann::json body_json(const Response& r) { return nlohmann::json::parse(r.body()); }
+using curio::testing::body_json;
+using curio::testing::request;
 
 TEST(Router, MatchesPatternsAndDecodesQueries) {
   Router router;
