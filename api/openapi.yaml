@@ -4,8 +4,8 @@ info:
   version: 0.1.0
   description: >
     Curio turns map images into terrain models learned by a curious simulated robot.
-    This document covers what curio-server serves today: maps, health, metrics and the
-    planner catalogue. Exploration sessions and streaming follow (issue 5).
+    This document covers what curio-server serves today: maps, exploration sessions, health,
+    metrics and the planner catalogue. WebSocket streaming and session results follow (issue 5).
     Every error is application/problem+json with a title and a detail that says how to fix it.
 servers:
   - url: http://127.0.0.1:8080
@@ -94,8 +94,46 @@ paths:
         "200": {description: OK, content: {image/png: {}}}
         "404": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
+  /api/sessions:
+    get:
+      summary: All exploration sessions
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {type: object, properties: {sessions: {type: array, items: {$ref: "#/components/schemas/Session"}}}}}}}
+    post:
+      summary: Create (and by default start) an exploration session on a ready map
+      requestBody:
+        required: true
+        content: {application/json: {schema: {$ref: "#/components/schemas/SessionParams"}}}
+      responses:
+        "201": {description: Created, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
+        "409": {$ref: "#/components/responses/Problem"}
+        "422": {$ref: "#/components/responses/Problem"}
+        "503": {$ref: "#/components/responses/Problem"}
+  /api/sessions/{id}:
+    parameters: [{$ref: "#/components/parameters/SessionId"}]
+    get:
+      summary: One session's state, progress and last step
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
+    delete:
+      summary: Stop and forget a session
+      responses:
+        "204": {description: Deleted}
+        "404": {$ref: "#/components/responses/Problem"}
+  /api/sessions/{id}/{action}:
+    parameters:
+      - {$ref: "#/components/parameters/SessionId"}
+      - {name: action, in: path, required: true, schema: {type: string, enum: [pause, resume, step, stop]}}
+    post:
+      summary: Pause, resume, single-step (paused or created sessions) or stop a session
+      responses:
+        "202": {description: Accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
+        "409": {$ref: "#/components/responses/Problem"}
 components:
   parameters:
+    SessionId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
     MapId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
   responses:
     Problem:
@@ -136,6 +174,37 @@ components:
     MapList:
       type: object
       properties: {maps: {type: array, items: {$ref: "#/components/schemas/Map"}}}
+    SessionParams:
+      type: object
+      required: [map_id]
+      properties:
+        map_id: {type: integer}
+        planner: {type: string, enum: [random-walk, stochastic-coverage, word-perplexity, topic-perplexity, lawnmower], default: topic-perplexity}
+        planner_params: {type: object, additionalProperties: {type: number}, description: "declared ranges: GET /api/planners"}
+        K: {type: integer, minimum: 1, maximum: 1024, default: 16}
+        alpha: {type: number, exclusiveMinimum: true, minimum: 0, default: 0.1}
+        beta: {type: number, exclusiveMinimum: true, minimum: 0, default: 0.1}
+        delta: {type: integer, minimum: 0, maximum: 64, default: 1}
+        tau: {type: number, minimum: 0, maximum: 1, default: 0.5}
+        mode: {type: string, enum: [budget, wall-clock], default: budget}
+        budget: {type: integer, minimum: 1, maximum: 1000000000, default: 1000000}
+        period_ms: {type: integer, minimum: 1, maximum: 600000, default: 200}
+        steps: {type: integer, minimum: 1, maximum: 100000, default: 80}
+        seed: {type: integer, minimum: 0, default: 1}
+        start: {type: array, items: {type: integer}, minItems: 2, maxItems: 2, description: "[col, row]; drawn from the seed if absent"}
+        autostart: {type: boolean, default: true}
+    Session:
+      type: object
+      properties:
+        id: {type: integer}
+        map_id: {type: integer}
+        state: {type: string, enum: [created, running, paused, finished, failed, interrupted]}
+        error: {type: string}
+        steps_done: {type: integer}
+        late_steps: {type: integer}
+        params: {type: object}
+        last_step: {type: object, description: "position, the new cell's labels, candidates' weights and perplexities, topic weights, path perplexity"}
+        links: {type: object}
     Map:
       type: object
       required: [id, name, width, height, status]

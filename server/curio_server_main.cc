@@ -11,6 +11,7 @@
 #include "core/util/allocator_tuning.h"
 #include "core/world/texture_mosaic.h"
 #include "server/app/map_service.h"
+#include "server/app/session_manager.h"
 #include "server/http/http_server.h"
 
 namespace {
@@ -78,6 +79,8 @@ int main(int argc, char** argv) {
                                    curio::features::load_orb_dictionary(vocab + "/orb-5000.dict"), limits);
     curio::server::Router router;
     maps.register_routes(router);
+    curio::server::SessionManager sessions(io, pool, maps);
+    sessions.register_routes(router);
     maps.resume_pending();
     if (demo) add_demo_maps(store, maps, demo_data);
     curio::server::StaticFiles files(static_root);
@@ -94,6 +97,7 @@ int main(int argc, char** argv) {
     net::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](auto, int) {
       std::printf("curio-server: shutting down\n");
+      sessions.shutdown();
       server.stop();
       io.stop();
     });

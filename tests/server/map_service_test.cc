@@ -150,8 +150,8 @@ TEST_F(MapServiceTest, PlannersAndHealthAnswer) {
   EXPECT_NE(call(http::verb::get, "/api/metrics").body().find("curio_maps_ready"), std::string::npos);
 }
 
-// The API document and the router agree: every documented path answers (not
-// 404), and every route the service registers is documented.
+// The API document and the router agree for the map service's routes: every
+// documented map path answers (not 404), and every route it registers is documented.
 TEST_F(MapServiceTest, OpenApiDocumentMatchesTheRoutes) {
   const Response doc = call(http::verb::get, "/api/openapi.yaml");
   ASSERT_EQ(doc.result(), http::status::ok);
@@ -161,6 +161,7 @@ TEST_F(MapServiceTest, OpenApiDocumentMatchesTheRoutes) {
     if (line.rfind("  /api/", 0) == 0 && line.back() == ':') documented.push_back(line.substr(2, line.size() - 3));
   EXPECT_GE(documented.size(), 8u);
   for (std::string path : documented) {
+    if (path.rfind("/api/sessions", 0) == 0) continue;  // SessionManager's routes: checked in its own test
     const auto brace = path.find("{id}");
     if (brace != std::string::npos) path.replace(brace, 4, "999");
     const Response r = call(http::verb::get, path);

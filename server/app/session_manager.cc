@@ -1,0 +1,311 @@
+#include "server/app/session_manager.h"
+
+#include <boost/asio/post.hpp>
+#include <thread>
+
+#include "server/app/map_service.h"
+
+namespace curio::server {
+
+struct SessionManager::Session {
+  Session(boost::asio::io_context& io, std::int64_t id_, std::int64_t map, ExplorationParams p,
+          std::shared_ptr<const CellWords> w)
+      : id(id_), map_id(map), params(p), words(std::move(w)), run(std::make_unique<Exploration>(words, p)), timer(io) {}
+  const std::int64_t id, map_id;
+  const ExplorationParams params;
+  std::shared_ptr<const CellWords> words;
+  // Touched only by the one step in flight (in_flight guarantees there is one),
+  // so I/O threads never wait on sampling.
+  std::unique_ptr<Exploration> run;
+  std::mutex mutex;  // guards everything below, held only briefly
+  std::string state = "created", error;
+  std::size_t steps_done = 0;
+  bool in_flight = false;
+  std::uint64_t late_steps = 0;
+  boost::asio::steady_timer timer;
+  nlohmann::json last_step;
+};
+
+namespace {
+
+using Session = SessionManager::Session;
+
+[[noreturn]] void invalid(const std::string& detail) {
+  throw HttpProblem{http::status::unprocessable_entity, "Invalid session parameters", detail};
+}
+
+template <typename T>
+T field(const nlohmann::json& body, const char* name, T fallback) {
+  if (!body.contains(name)) return fallback;
+  try {
+    return body.at(name).get<T>();
+  } catch (const std::exception&) {
+    invalid(std::string("'") + name + "' has the wrong type");
+  }
+}
+
+std::int64_t session_id(const RouteMatch& m) {
+  const std::string& text = m.params.at("id");
+  try {
+    std::size_t used = 0;
+    const long long id = std::stoll(text, &used);
+    if (used == text.size() && id > 0) return id;
+  } catch (const std::exception&) {
+  }
+  throw HttpProblem{http::status::not_found, "Unknown session", "'" + text + "' is not a session id"};
+}
+
+nlohmann::json info(Session& s) {
+  std::lock_guard<std::mutex> lock(s.mutex);
+  nlohmann::json planner = nlohmann::json::object();
+  for (const auto& [k, v] : validate_planner_params(s.params.planner, s.params.planner_params)) planner[k] = v;
+  return {{"id", s.id},
+          {"map_id", s.map_id},
+          {"state", s.state},
+          {"error", s.error},
+          {"steps_done", s.steps_done},
+          {"late_steps", s.late_steps},
+          {"params",
+           {{"planner", s.params.planner}, {"planner_params", planner}, {"K", s.params.model.num_topics},
+            {"alpha", s.params.model.alpha}, {"beta", s.params.model.beta}, {"delta", s.params.model.delta},
+            {"tau", s.params.tau}, {"mode", to_string(s.params.mode)}, {"budget", s.params.budget},
+            {"period_ms", s.params.period.count()}, {"steps", s.params.steps}, {"seed", s.params.seed}}},
+          {"last_step", s.last_step},
+          {"links", {{"self", "/api/sessions/" + std::to_string(s.id)}}}};
+}
+
+}  // namespace
+
+ExplorationParams session_params(const nlohmann::json& body, const CellGrid& grid) {
+  ExplorationParams p;
+  p.planner = field<std::string>(body, "planner", p.planner);
+  if (body.contains("planner_params")) {
+    if (!body["planner_params"].is_object()) invalid("'planner_params' must be an object of name: number");
+    for (const auto& [k, v] : body["planner_params"].items()) {
+      if (!v.is_number()) invalid("planner parameter '" + k + "' must be a number");
+      p.planner_params[k] = v.get<double>();
+    }
+  }
+  p.model.num_topics = field<int>(body, "K", p.model.num_topics);
+  p.model.alpha = field<double>(body, "alpha", p.model.alpha);
+  p.model.beta = field<double>(body, "beta", p.model.beta);
+  p.model.delta = field<int>(body, "delta", p.model.delta);
+  p.tau = field<double>(body, "tau", p.tau);
+  p.budget = field<std::uint64_t>(body, "budget", p.budget);
+  p.period = std::chrono::milliseconds(field<int>(body, "period_ms", static_cast<int>(p.period.count())));
+  p.steps = field<int>(body, "steps", p.steps);
+  p.seed = field<std::uint64_t>(body, "seed", p.seed);
+  try {
+    p.mode = parse_step_mode(field<std::string>(body, "mode", "budget"));
+    if (body.contains("start")) {
+      const auto& st = body["start"];
+      if (!st.is_array() || st.size() != 2) invalid("'start' must be [col, row]");
+      const CellCoord at{st[0].get<int>(), st[1].get<int>()};
+      if (!grid.contains(at))
+        invalid("'start' (" + std::to_string(at.col) + ", " + std::to_string(at.row) + ") is outside the " +
+                std::to_string(grid.cols()) + "x" + std::to_string(grid.rows()) + " cell grid");
+      p.start = grid.id(at);
+    }
+    p.validate(grid);
+  } catch (const std::invalid_argument& e) {
+    invalid(e.what());
+  }
+  return p;
+}
+
+nlohmann::json step_json(const StepRecord& r, const CellGrid& grid) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const auto& c : r.candidates) {
+    const CellCoord at = grid.coord(c.cell);
+    candidates.push_back({{"cell", {at.col, at.row}}, {"weight", c.weight}, {"perplexity", c.perplexity}});
+  }
+  const CellCoord at = grid.coord(r.cell), next = grid.coord(r.next);
+  return {{"step", r.step},           {"cell", {at.col, at.row}},    {"revisit", r.revisit},
+          {"labels", r.labels},       {"candidates", candidates},    {"next", {next.col, next.row}},
+          {"topic_weights", r.topic_weights}, {"path_word_perplexity", r.path_word_perplexity},
+          {"refinement_tokens", r.refinement_tokens}, {"refine_ms", r.refine_seconds * 1e3},
+          {"plan_ms", r.plan_seconds * 1e3}};
+}
+
+SessionManager::SessionManager(boost::asio::io_context& io, boost::asio::thread_pool& workers, MapService& maps,
+                               SessionLimits limits)
+    : io_(io), workers_(workers), maps_(maps), limits_(limits) {}
+
+SessionManager::~SessionManager() { shutdown(); }
+
+void SessionManager::shutdown() {
+  std::vector<std::shared_ptr<Session>> all;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& [id, s] : sessions_) all.push_back(s);
+  }
+  for (auto& s : all) {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    if (s->state == "running") s->state = "interrupted";
+    s->timer.cancel();
+  }
+  for (auto& s : all)
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(s->mutex);
+        if (!s->in_flight) break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+}
+
+std::shared_ptr<Session> SessionManager::find(std::int64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = sessions_.find(id);
+  if (it == sessions_.end())
+    throw HttpProblem{http::status::not_found, "Unknown session", "no session with id " + std::to_string(id)};
+  return it->second;
+}
+
+void SessionManager::schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay) {
+  // Called with s->mutex held.
+  s->timer.expires_after(delay);
+  s->timer.async_wait([this, s](boost::system::error_code ec) {
+    if (ec) return;
+    std::lock_guard<std::mutex> lock(s->mutex);
+    if (s->state != "running" || s->in_flight) return;
+    s->in_flight = true;
+    boost::asio::post(workers_, [this, s] { run_step(s, false); });
+  });
+}
+
+void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
+  // The caller set in_flight, so this thread owns s->run until it clears it.
+  nlohmann::json frame;
+  std::string failure;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (!s->run->finished()) frame = step_json(s->run->step(), s->words->grid());
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  const bool finished = s->run->finished();
+  {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    s->in_flight = false;
+    s->steps_done = s->run->records().size();
+    if (!frame.is_null()) s->last_step = frame;
+    if (!failure.empty()) {
+      s->state = "failed";
+      s->error = failure;
+    } else if (finished) {
+      s->state = "finished";
+    } else if (!single && s->state == "running") {
+      // A step that overran its period is reported late and the next one starts
+      // at once; none is skipped.
+      // Steps start a period apart; in wall-clock mode refinement itself fills the period.
+      const auto elapsed = std::chrono::steady_clock::now() - t0;
+      const bool late = s->params.mode == StepMode::kBudget && elapsed > s->params.period;
+      if (late) ++s->late_steps;
+      schedule(s, s->params.mode == StepMode::kWallClock || late
+                      ? std::chrono::steady_clock::duration::zero()
+                      : std::chrono::steady_clock::duration(s->params.period) - elapsed);
+    }
+  }
+  if (!frame.is_null() && observer_) observer_(s->id, frame);
+}
+
+nlohmann::json SessionManager::create(const nlohmann::json& body) {
+  if (!body.is_object()) invalid("the body must be a JSON object with at least 'map_id'");
+  const auto map_id = field<std::int64_t>(body, "map_id", 0);
+  auto words = maps_.words(map_id);
+  if (!words)
+    throw HttpProblem{http::status::conflict, "Map not ready",
+                      "map " + std::to_string(map_id) +
+                          " does not exist or its words are not extracted yet: check GET /api/maps/" +
+                          std::to_string(map_id)};
+  const ExplorationParams p = session_params(body, words->grid());
+  if (p.steps > limits_.max_steps) invalid("'steps' must be at most " + std::to_string(limits_.max_steps));
+  std::shared_ptr<Session> s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (sessions_.size() >= limits_.max_sessions)
+      throw HttpProblem{http::status::service_unavailable, "Too many sessions",
+                        "the server holds " + std::to_string(limits_.max_sessions) +
+                            " sessions, its limit: delete finished ones first"};
+    s = std::make_shared<Session>(io_, next_id_++, map_id, p, words);
+    sessions_[s->id] = s;
+  }
+  if (field<bool>(body, "autostart", true)) {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    s->state = "running";
+    schedule(s, std::chrono::steady_clock::duration::zero());
+  }
+  return info(*s);
+}
+
+void SessionManager::register_routes(Router& router) {
+  router.add(http::verb::post, "/api/sessions", [this](const Request& req, const RouteMatch&) {
+    const auto body = nlohmann::json::parse(req.body(), nullptr, false);
+    if (body.is_discarded()) invalid("the body is not valid JSON");
+    nlohmann::json created = create(body);
+    Response r = json_response(http::status::created, created);
+    r.set(http::field::location, created["links"]["self"].get<std::string>());
+    return r;
+  });
+  router.add(http::verb::get, "/api/sessions", [this](const Request&, const RouteMatch&) {
+    std::vector<std::shared_ptr<Session>> all;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto& [id, s] : sessions_) all.push_back(s);
+    }
+    nlohmann::json list = nlohmann::json::array();
+    for (auto& s : all) list.push_back(info(*s));
+    return json_response(http::status::ok, {{"sessions", list}});
+  });
+  router.add(http::verb::get, "/api/sessions/{id}", [this](const Request&, const RouteMatch& m) {
+    return json_response(http::status::ok, info(*find(session_id(m))));
+  });
+  router.add(http::verb::post, "/api/sessions/{id}/{action}", [this](const Request&, const RouteMatch& m) {
+    const auto s = find(session_id(m));
+    const std::string& action = m.params.at("action");
+    {
+      std::lock_guard<std::mutex> lock(s->mutex);
+      const std::string state = s->state;
+      const auto refuse = [&](const std::string& why) {
+        throw HttpProblem{http::status::conflict, "Not possible in state " + state, why};
+      };
+      if (action == "pause") {
+        if (state != "running") refuse("only a running session can be paused");
+        s->state = "paused";
+        s->timer.cancel();
+      } else if (action == "resume") {
+        if (state != "paused" && state != "created" && state != "interrupted")
+          refuse("only a paused, created or interrupted session can be resumed");
+        s->state = "running";
+        if (!s->in_flight) schedule(s, std::chrono::steady_clock::duration::zero());
+      } else if (action == "step") {
+        if (state != "paused" && state != "created") refuse("single steps are for paused or created sessions");
+        if (s->in_flight) refuse("a step is already running");
+        s->in_flight = true;
+        boost::asio::post(workers_, [this, s] { run_step(s, true); });
+      } else if (action == "stop") {
+        if (state == "finished" || state == "failed") refuse("the session has already ended");
+        s->state = "finished";
+        s->timer.cancel();
+      } else {
+        throw HttpProblem{http::status::not_found, "Unknown action",
+                          "'" + action + "' is not a session action: use pause, resume, step or stop"};
+      }
+    }
+    return json_response(http::status::accepted, info(*s));
+  });
+  router.add(http::verb::delete_, "/api/sessions/{id}", [this](const Request&, const RouteMatch& m) {
+    const auto s = find(session_id(m));
+    {
+      std::lock_guard<std::mutex> lock(s->mutex);
+      s->state = "finished";
+      s->timer.cancel();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    sessions_.erase(s->id);  // a step in flight keeps the session alive until it ends
+    return Response{http::status::no_content, 11};
+  });
+}
+
+}  // namespace curio::server

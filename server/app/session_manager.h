@@ -1,0 +1,67 @@
+// Exploration sessions hosted by the server: each runs an Exploration over a
+// map's shared words, stepping on its own timer at its period while the
+// sampling runs on the worker pool (never on an I/O thread). States: created,
+// running, paused, finished, failed, interrupted (a session that was running
+// when the server stopped).
+#pragma once
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "core/explore/exploration.h"
+#include "server/http/router.h"
+
+namespace curio::server {
+
+class MapService;
+
+struct SessionLimits {
+  std::size_t max_sessions = 64;
+  int max_steps = 100000;
+};
+
+class SessionManager {
+ public:
+  SessionManager(boost::asio::io_context& io, boost::asio::thread_pool& workers, MapService& maps,
+                 SessionLimits limits = {});
+  ~SessionManager();
+
+  void register_routes(Router& router);
+  // Stops every session's timer and waits for steps in flight (shutdown, tests).
+  void shutdown();
+
+  // Called after every step with the session id and the step as JSON (the
+  // frame viewers will be sent); from a worker thread.
+  using StepObserver = std::function<void(std::int64_t, const nlohmann::json&)>;
+  void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
+
+  struct Session;
+
+ private:
+  nlohmann::json create(const nlohmann::json& body);
+  std::shared_ptr<Session> find(std::int64_t id);
+  void schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay);
+  void run_step(const std::shared_ptr<Session>& s, bool single);
+
+  boost::asio::io_context& io_;
+  boost::asio::thread_pool& workers_;
+  MapService& maps_;
+  SessionLimits limits_;
+  StepObserver observer_;
+  std::mutex mutex_;
+  std::map<std::int64_t, std::shared_ptr<Session>> sessions_;
+  std::int64_t next_id_ = 1;
+};
+
+// Parameters of a new session from its JSON body; throws HttpProblem (422)
+// naming the field and its valid range.
+ExplorationParams session_params(const nlohmann::json& body, const CellGrid& grid);
+nlohmann::json step_json(const StepRecord& r, const CellGrid& grid);
+
+}  // namespace curio::server

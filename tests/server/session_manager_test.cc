@@ -1,0 +1,169 @@
+#include "server/app/session_manager.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "server/app/map_service.h"
+#include "tests/core/test_data.h"
+#include "tests/server/http_test_util.h"
+
+namespace curio::server {
+namespace {
+
+using curio::testing::body_json;
+using curio::testing::request;
+
+class SessionsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) / ("sessions-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    store_ = std::make_unique<MapStore>(dir_);
+    maps_ = std::make_unique<MapService>(*store_, pool_, features::load_texton_dictionary(testing::texton_dictionary()),
+                                         features::load_orb_dictionary(testing::orb_dictionary()), ServiceLimits{});
+    sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_);
+    sessions_->set_step_observer([this](std::int64_t id, const nlohmann::json& frame) {
+      std::lock_guard<std::mutex> lock(frames_mutex_);
+      frames_[id].push_back(frame);
+    });
+    maps_->register_routes(router_);
+    sessions_->register_routes(router_);
+    io_thread_ = std::thread([this] { io_.run(); });
+    cv::Mat img(128, 128, CV_8UC3);
+    cv::randu(img, 0, 255);
+    std::vector<unsigned char> png;
+    cv::imencode(".png", img, png);
+    map_id_ = body_json(call(http::verb::post, "/api/maps?name=m", {png.begin(), png.end()}))["id"].get<int>();
+    maps_->wait_idle();
+  }
+  void TearDown() override {
+    sessions_->shutdown();
+    work_.reset();
+    io_.stop();
+    io_thread_.join();
+    sessions_.reset();
+    maps_.reset();
+    pool_.join();
+    store_.reset();
+    std::filesystem::remove_all(dir_);
+  }
+  Response call(http::verb m, const std::string& target, std::string body = "") {
+    return router_.handle(request(m, target, std::move(body)));
+  }
+  nlohmann::json create(nlohmann::json body) {
+    body["map_id"] = map_id_;
+    const Response r = call(http::verb::post, "/api/sessions", body.dump());
+    EXPECT_EQ(r.result(), http::status::created) << r.body();
+    return body_json(r);
+  }
+  nlohmann::json get(int id) { return body_json(call(http::verb::get, "/api/sessions/" + std::to_string(id))); }
+  // Polls (bounded) until pred holds for the session's record.
+  nlohmann::json wait_for(int id, const std::function<bool(const nlohmann::json&)>& pred) {
+    for (int i = 0; i < 2000; ++i) {
+      const auto s = get(id);
+      if (pred(s)) return s;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ADD_FAILURE() << "timed out waiting for session " << id;
+    return get(id);
+  }
+  std::vector<nlohmann::json> frames(int id) {
+    std::lock_guard<std::mutex> lock(frames_mutex_);
+    return frames_[id];
+  }
+
+  std::filesystem::path dir_;
+  boost::asio::io_context io_;
+  std::optional<boost::asio::executor_work_guard<boost::asio::io_context::executor_type>> work_{io_.get_executor()};
+  boost::asio::thread_pool pool_{2};
+  std::unique_ptr<MapStore> store_;
+  std::unique_ptr<MapService> maps_;
+  std::unique_ptr<SessionManager> sessions_;
+  Router router_;
+  std::thread io_thread_;
+  int map_id_ = 0;
+  std::mutex frames_mutex_;
+  std::map<std::int64_t, std::vector<nlohmann::json>> frames_;
+};
+
+TEST_F(SessionsTest, BadParametersGetProblemsNamingTheField) {
+  EXPECT_EQ(call(http::verb::post, "/api/sessions", R"({"map_id": 99})").result(), http::status::conflict);
+  EXPECT_EQ(call(http::verb::post, "/api/sessions", "not json").result(), http::status::unprocessable_entity);
+  const auto bad_planner = call(http::verb::post, "/api/sessions",
+                                nlohmann::json{{"map_id", map_id_}, {"planner", "teleport"}}.dump());
+  EXPECT_EQ(bad_planner.result(), http::status::unprocessable_entity);
+  EXPECT_NE(body_json(bad_planner)["detail"].get<std::string>().find("topic-perplexity"), std::string::npos);
+  const auto bad_steps = call(http::verb::post, "/api/sessions", nlohmann::json{{"map_id", map_id_}, {"steps", 0}}.dump());
+  EXPECT_NE(body_json(bad_steps)["detail"].get<std::string>().find("steps"), std::string::npos);
+  const auto bad_param = call(http::verb::post, "/api/sessions",
+                              nlohmann::json{{"map_id", map_id_}, {"planner_params", {{"min_d2", -1}}}}.dump());
+  EXPECT_NE(body_json(bad_param)["detail"].get<std::string>().find("min_d2"), std::string::npos);
+  const auto bad_start = call(http::verb::post, "/api/sessions",
+                              nlohmann::json{{"map_id", map_id_}, {"start", {100, 0}}}.dump());
+  EXPECT_EQ(bad_start.result(), http::status::unprocessable_entity);
+}
+
+TEST_F(SessionsTest, RunsToTheEndStreamingEveryStepInOrder) {
+  const int id = create({{"steps", 12}, {"budget", 2000}, {"period_ms", 2}, {"K", 4}})["id"];
+  const auto done = wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
+  EXPECT_EQ(done["steps_done"], 12);
+  EXPECT_FALSE(done["last_step"]["candidates"].empty());
+  const auto f = frames(id);
+  ASSERT_EQ(f.size(), 12u);
+  for (std::size_t i = 0; i < f.size(); ++i) EXPECT_EQ(f[i]["step"], i);
+}
+
+TEST_F(SessionsTest, SameSeedSameStepsThroughTheServer) {
+  const nlohmann::json params = {{"steps", 8}, {"budget", 3000}, {"period_ms", 1}, {"seed", 5}};
+  const int a = create(params)["id"], b = create(params)["id"];
+  wait_for(a, [](const auto& s) { return s["state"] == "finished"; });
+  wait_for(b, [](const auto& s) { return s["state"] == "finished"; });
+  const auto fa = frames(a), fb = frames(b);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    EXPECT_EQ(fa[i]["cell"], fb[i]["cell"]);
+    EXPECT_EQ(fa[i]["labels"], fb[i]["labels"]);
+  }
+}
+
+TEST_F(SessionsTest, PauseFreezesStepAdvancesByOneResumeAndStop) {
+  const int id = create({{"steps", 100000}, {"budget", 500}, {"period_ms", 5}})["id"];
+  wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 3; });
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/pause").result(), http::status::accepted);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // let a step in flight land
+  const int frozen = get(id)["steps_done"];
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(get(id)["steps_done"], frozen);
+  EXPECT_EQ(get(id)["state"], "paused");
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/step").result(), http::status::accepted);
+  wait_for(id, [&](const auto& s) { return s["steps_done"] == frozen + 1; });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(get(id)["steps_done"], frozen + 1);
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/pause").result(), http::status::conflict);
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume").result(), http::status::accepted);
+  wait_for(id, [&](const auto& s) { return s["steps_done"].template get<int>() > frozen + 3; });
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/stop").result(), http::status::accepted);
+  EXPECT_EQ(get(id)["state"], "finished");
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/fly").result(), http::status::not_found);
+}
+
+TEST_F(SessionsTest, DeleteForgetsTheSession) {
+  const int id = create({{"steps", 5}, {"budget", 500}, {"autostart", false}})["id"];
+  EXPECT_EQ(get(id)["state"], "created");
+  EXPECT_EQ(body_json(call(http::verb::get, "/api/sessions"))["sessions"].size(), 1u);
+  EXPECT_EQ(call(http::verb::delete_, "/api/sessions/" + std::to_string(id)).result(), http::status::no_content);
+  EXPECT_EQ(call(http::verb::get, "/api/sessions/" + std::to_string(id)).result(), http::status::not_found);
+}
+
+TEST_F(SessionsTest, SessionRoutesAreDocumented) {
+  std::ifstream in(testing::source_dir() + "/api/openapi.yaml");
+  const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  for (const char* path : {"  /api/sessions:", "  /api/sessions/{id}:", "  /api/sessions/{id}/{action}:"})
+    EXPECT_NE(doc.find(path), std::string::npos) << path;
+}
+
+}  // namespace
+}  // namespace curio::server
