@@ -7,7 +7,10 @@ add_library(curio_server_lib
   http/http_server.cc
   store/map_store.cc
   app/map_service.cc
-  app/session_manager.cc)
+  app/session_manager.cc
+  stream/stream_hub.cc
+  stream/websocket_viewer.cc
+  app/stream_endpoint.cc)
 target_include_directories(curio_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(curio_server_lib PUBLIC curio_core SQLite::SQLite3 Threads::Threads)
 target_compile_options(curio_server_lib PRIVATE ${CURIO_WARNINGS})

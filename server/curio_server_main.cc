@@ -12,6 +12,7 @@
 #include "core/world/texture_mosaic.h"
 #include "server/app/map_service.h"
 #include "server/app/session_manager.h"
+#include "server/app/stream_endpoint.h"
 #include "server/http/http_server.h"
 
 namespace {
@@ -80,6 +81,8 @@ int main(int argc, char** argv) {
     curio::server::Router router;
     maps.register_routes(router);
     curio::server::SessionManager sessions(io, pool, maps);
+    curio::server::StreamHub hub;
+    sessions.set_stream_hub(&hub);
     sessions.register_routes(router);
     maps.resume_pending();
     if (demo) add_demo_maps(store, maps, demo_data);
@@ -90,7 +93,8 @@ int main(int argc, char** argv) {
                                        ++metrics.requests;
                                        if (status >= 400) ++metrics.errors;
                                        metrics.latency_micros_total += static_cast<std::uint64_t>(seconds * 1e6);
-                                     });
+                                     },
+                                     curio::server::make_stream_endpoint(sessions, hub));
     server.start();
     std::printf("curio-server listening on http://%s:%u (data in %s)\n", bind.c_str(), server.port(), data_dir.c_str());
     std::fflush(stdout);
@@ -98,6 +102,7 @@ int main(int argc, char** argv) {
     signals.async_wait([&](auto, int) {
       std::printf("curio-server: shutting down\n");
       sessions.shutdown();
+      hub.close_all("the server is shutting down");
       server.stop();
       io.stop();
     });

@@ -36,4 +36,4 @@ function(curio_server_test name)
   target_compile_definitions(${name} PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
-  server/session_manager_test.cc)
+  server/session_manager_test.cc server/stream_test.cc)

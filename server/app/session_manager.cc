@@ -20,6 +20,7 @@ struct SessionManager::Session {
   std::mutex mutex;  // guards everything below, held only briefly
   std::string state = "created", error;
   std::size_t steps_done = 0;
+  std::vector<CellId> path;
   bool in_flight = false;
   std::uint64_t late_steps = 0;
   boost::asio::steady_timer timer;
@@ -189,7 +190,10 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     std::lock_guard<std::mutex> lock(s->mutex);
     s->in_flight = false;
     s->steps_done = s->run->records().size();
-    if (!frame.is_null()) s->last_step = frame;
+    if (!frame.is_null()) {
+      s->last_step = frame;
+      s->path.push_back(s->run->records().back().cell);
+    }
     if (!failure.empty()) {
       s->state = "failed";
       s->error = failure;
@@ -208,6 +212,36 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     }
   }
   if (!frame.is_null() && observer_) observer_(s->id, frame);
+  if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
+  if (finished || !failure.empty()) publish_state(*s);
+}
+
+void SessionManager::publish_state(Session& s) {
+  if (!hub_) return;
+  std::string state;
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    state = s.state;
+  }
+  hub_->publish(s.id, "state", nlohmann::json{{"state", state}}.dump());
+}
+
+std::string SessionManager::snapshot_json(std::int64_t id) {
+  std::shared_ptr<Session> s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = sessions_.find(id);
+    if (it == sessions_.end()) return "";
+    s = it->second;
+  }
+  nlohmann::json j = info(*s);
+  std::lock_guard<std::mutex> lock(s->mutex);
+  nlohmann::json path = nlohmann::json::array();
+  for (CellId c : s->path) path.push_back({s->words->grid().coord(c).col, s->words->grid().coord(c).row});
+  j["path"] = std::move(path);
+  j["grid"] = {{"cols", s->words->grid().cols()}, {"rows", s->words->grid().rows()},
+               {"cell_px", s->words->grid().cell_px()}};
+  return j.dump();
 }
 
 nlohmann::json SessionManager::create(const nlohmann::json& body) {
@@ -293,6 +327,7 @@ void SessionManager::register_routes(Router& router) {
                           "'" + action + "' is not a session action: use pause, resume, step or stop"};
       }
     }
+    publish_state(*s);
     return json_response(http::status::accepted, info(*s));
   });
   router.add(http::verb::delete_, "/api/sessions/{id}", [this](const Request&, const RouteMatch& m) {
@@ -302,8 +337,11 @@ void SessionManager::register_routes(Router& router) {
       s->state = "finished";
       s->timer.cancel();
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    sessions_.erase(s->id);  // a step in flight keeps the session alive until it ends
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      sessions_.erase(s->id);  // a step in flight keeps the session alive until it ends
+    }
+    if (hub_) hub_->close_session(s->id, "the session was deleted");
     return Response{http::status::no_content, 11};
   });
 }

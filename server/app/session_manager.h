@@ -16,6 +16,7 @@
 
 #include "core/explore/exploration.h"
 #include "server/http/router.h"
+#include "server/stream/stream_hub.h"
 
 namespace curio::server {
 
@@ -40,6 +41,10 @@ class SessionManager {
   // frame viewers will be sent); from a worker thread.
   using StepObserver = std::function<void(std::int64_t, const nlohmann::json&)>;
   void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
+  // Where step frames and state changes are published for viewers.
+  void set_stream_hub(StreamHub* hub) { hub_ = hub; }
+  // The session as JSON with its path so far, for a viewer's hello; "" if unknown.
+  std::string snapshot_json(std::int64_t id);
 
   struct Session;
 
@@ -53,7 +58,9 @@ class SessionManager {
   boost::asio::thread_pool& workers_;
   MapService& maps_;
   SessionLimits limits_;
+  void publish_state(Session& s);
   StepObserver observer_;
+  StreamHub* hub_ = nullptr;
   std::mutex mutex_;
   std::map<std::int64_t, std::shared_ptr<Session>> sessions_;
   std::int64_t next_id_ = 1;

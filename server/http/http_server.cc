@@ -5,6 +5,7 @@
 #include <atomic>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
 
 namespace curio::server {
 
@@ -19,12 +20,13 @@ struct HttpServer::State : std::enable_shared_from_this<HttpServer::State> {
   const StaticFiles* static_files;
   HttpLimits limits;
   RequestObserver observer;
+  UpgradeHandler upgrade;
   std::atomic<std::size_t> connections{0};
 
   State(net::io_context& io_, const tcp::endpoint& endpoint, const Router& api_, const StaticFiles* files,
-        HttpLimits limits_, RequestObserver observer_)
+        HttpLimits limits_, RequestObserver observer_, UpgradeHandler upgrade_)
       : io(io_), acceptor(net::make_strand(io_)), api(api_), static_files(files), limits(limits_),
-        observer(std::move(observer_)) {
+        observer(std::move(observer_)), upgrade(std::move(upgrade_)) {
     acceptor.open(endpoint.protocol());
     acceptor.set_option(net::socket_base::reuse_address(true));
     acceptor.bind(endpoint);
@@ -91,6 +93,12 @@ class Session : public std::enable_shared_from_this<Session> {
                    false);
     if (ec) return close();
     Request req = parser_->release();
+    if (beast::websocket::is_upgrade(req)) {
+      if (state_->upgrade && state_->upgrade(stream_, req)) return;  // the viewer owns the connection now
+      return reply(problem_response(http::status::not_found, "No stream here",
+                                    "WebSocket streams are served at /api/sessions/{id}/stream", req.version()),
+                   false);
+    }
     const bool api = req.target().starts_with("/api/");
     Response res;
     if (api || !state_->static_files) {
@@ -173,8 +181,10 @@ void HttpServer::State::accept() {
 }
 
 HttpServer::HttpServer(net::io_context& io, const tcp::endpoint& endpoint, const Router& api,
-                       const StaticFiles* static_files, HttpLimits limits, RequestObserver observer)
-    : state_(std::make_shared<State>(io, endpoint, api, static_files, limits, std::move(observer))) {}
+                       const StaticFiles* static_files, HttpLimits limits, RequestObserver observer,
+                       UpgradeHandler upgrade)
+    : state_(std::make_shared<State>(io, endpoint, api, static_files, limits, std::move(observer),
+                                     std::move(upgrade))) {}
 
 HttpServer::~HttpServer() { stop(); }
 

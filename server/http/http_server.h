@@ -6,6 +6,7 @@
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core/tcp_stream.hpp>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -21,13 +22,18 @@ struct HttpLimits {
   std::size_t max_connections = 1024;
 };
 
+// Takes over a connection whose request asks to upgrade to WebSocket; returns
+// false (and leaves the stream alone) if it does not serve that target.
+using UpgradeHandler = std::function<bool(boost::beast::tcp_stream& stream, Request& request)>;
+
 // Called once per finished request, for metrics: route-independent latency.
 using RequestObserver = std::function<void(http::verb, unsigned status, double seconds)>;
 
 class HttpServer {
  public:
   HttpServer(boost::asio::io_context& io, const boost::asio::ip::tcp::endpoint& endpoint, const Router& api,
-             const StaticFiles* static_files, HttpLimits limits, RequestObserver observer = {});
+             const StaticFiles* static_files, HttpLimits limits, RequestObserver observer = {},
+             UpgradeHandler upgrade = {});
   ~HttpServer();
   void start();
   void stop();  // closes the acceptor; open connections finish their request

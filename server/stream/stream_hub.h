@@ -1,0 +1,45 @@
+// Who watches which session, and the frames they are sent. A frame is
+// serialised once and shared by every viewer; each viewer keeps a bounded
+// queue with one write in flight, so a slow viewer loses intermediate frames
+// (and is told how many) instead of stalling the session or growing memory.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace curio::server {
+
+using Frame = std::shared_ptr<const std::string>;
+
+class Viewer {
+ public:
+  virtual ~Viewer() = default;
+  // Called from any thread; the viewer queues (bounded) and writes on its own strand.
+  virtual void deliver(Frame frame) = 0;
+  // The session is gone (deleted or the server stops): send a goodbye and close.
+  virtual void close(const std::string& reason) = 0;
+};
+
+class StreamHub {
+ public:
+  void subscribe(std::int64_t session, const std::shared_ptr<Viewer>& viewer);
+  void unsubscribe(std::int64_t session, const Viewer* viewer);
+  // Wraps the payload with its sequence number and sends it to every viewer.
+  std::uint64_t publish(std::int64_t session, const std::string& type, const std::string& payload_json);
+  void close_session(std::int64_t session, const std::string& reason);
+  void close_all(const std::string& reason);
+  std::size_t viewers() const;
+  std::uint64_t last_sequence(std::int64_t session) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::int64_t, std::map<const Viewer*, std::weak_ptr<Viewer>>> viewers_;
+  std::map<std::int64_t, std::uint64_t> sequence_;
+};
+
+}  // namespace curio::server

@@ -1,0 +1,192 @@
+// Sessions streamed over WebSocket on a loopback port, with real Beast clients.
+#include <gtest/gtest.h>
+
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "server/app/map_service.h"
+#include "server/app/session_manager.h"
+#include "server/app/stream_endpoint.h"
+#include "server/stream/frame_queue.h"
+#include "tests/core/test_data.h"
+#include "tests/server/http_test_util.h"
+
+namespace curio::server {
+namespace {
+
+namespace net = boost::asio;
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using tcp = net::ip::tcp;
+using curio::testing::body_json;
+using curio::testing::request;
+
+TEST(FrameQueue, DropsTheOldestAndReportsHowMany) {
+  FrameQueue q(3);
+  for (int i = 0; i < 5; ++i) q.push(std::make_shared<const std::string>(std::to_string(i)));
+  EXPECT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.dropped_total(), 2u);
+  const auto notice = q.pop();
+  ASSERT_TRUE(notice);
+  EXPECT_NE((*notice)->find("\"dropped\",\"count\":2"), std::string::npos);
+  EXPECT_EQ(**q.pop(), "2");
+  EXPECT_EQ(**q.pop(), "3");
+  EXPECT_EQ(**q.pop(), "4");
+  EXPECT_FALSE(q.pop());
+}
+
+class StreamTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) / ("stream-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    store_ = std::make_unique<MapStore>(dir_);
+    maps_ = std::make_unique<MapService>(*store_, pool_, features::load_texton_dictionary(testing::texton_dictionary()),
+                                         features::load_orb_dictionary(testing::orb_dictionary()), ServiceLimits{});
+    sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_);
+    sessions_->set_stream_hub(&hub_);
+    maps_->register_routes(router_);
+    sessions_->register_routes(router_);
+    server_ = std::make_unique<HttpServer>(io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), router_, nullptr,
+                                           HttpLimits{}, RequestObserver{}, make_stream_endpoint(*sessions_, hub_, 8));
+    server_->start();
+    for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { io_.run(); });
+    cv::Mat img(96, 96, CV_8UC3);
+    cv::randu(img, 0, 255);
+    std::vector<unsigned char> png;
+    cv::imencode(".png", img, png);
+    map_id_ = body_json(router_.handle(request(http::verb::post, "/api/maps?name=m", {png.begin(), png.end()})))["id"];
+    maps_->wait_idle();
+  }
+  void TearDown() override {
+    sessions_->shutdown();
+    hub_.close_all("test over");
+    server_->stop();
+    work_.reset();
+    io_.stop();
+    for (auto& t : threads_) t.join();
+    sessions_.reset();
+    maps_.reset();
+    pool_.join();
+    store_.reset();
+    std::filesystem::remove_all(dir_);
+  }
+  int create_paused(int steps) {
+    const Response r = router_.handle(request(
+        http::verb::post, "/api/sessions",
+        nlohmann::json{{"map_id", map_id_}, {"steps", steps}, {"budget", 500}, {"period_ms", 1}, {"autostart", false}}
+            .dump()));
+    EXPECT_EQ(r.result(), http::status::created) << r.body();
+    return body_json(r)["id"];
+  }
+  struct Client {
+    net::io_context io;
+    websocket::stream<beast::tcp_stream> ws{io};
+    nlohmann::json read() {
+      beast::flat_buffer b;
+      ws.read(b);
+      return nlohmann::json::parse(beast::buffers_to_string(b.data()));
+    }
+  };
+  std::unique_ptr<Client> connect(int session, const std::string& origin = "") {
+    auto c = std::make_unique<Client>();
+    beast::get_lowest_layer(c->ws).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server_->port()));
+    beast::get_lowest_layer(c->ws).expires_after(std::chrono::seconds(20));
+    const std::string host = "127.0.0.1:" + std::to_string(server_->port());
+    c->ws.set_option(websocket::stream_base::decorator([origin](websocket::request_type& req) {
+      if (!origin.empty()) req.set(http::field::origin, origin);
+    }));
+    c->ws.handshake(host, "/api/sessions/" + std::to_string(session) + "/stream");
+    return c;
+  }
+
+  std::filesystem::path dir_;
+  net::io_context io_;
+  std::optional<net::executor_work_guard<net::io_context::executor_type>> work_{io_.get_executor()};
+  net::thread_pool pool_{2};
+  StreamHub hub_;
+  std::unique_ptr<MapStore> store_;
+  std::unique_ptr<MapService> maps_;
+  std::unique_ptr<SessionManager> sessions_;
+  Router router_;
+  std::unique_ptr<HttpServer> server_;
+  std::vector<std::thread> threads_;
+  int map_id_ = 0;
+};
+
+TEST_F(StreamTest, TwoViewersSeeIdenticalStepSequences) {
+  const int id = create_paused(6);
+  auto a = connect(id), b = connect(id);
+  const auto hello_a = a->read(), hello_b = b->read();
+  EXPECT_EQ(hello_a["type"], "hello");
+  EXPECT_EQ(hello_a["data"]["state"], "created");
+  EXPECT_EQ(hello_b["data"]["grid"]["cols"], 6);
+  router_.handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume"));
+  const auto collect = [](Client& c) {
+    std::vector<nlohmann::json> steps;
+    for (int i = 0; i < 100; ++i) {
+      const auto f = c.read();
+      if (f["type"] == "step") steps.push_back(f);
+      if (f["type"] == "state" && f["data"]["state"] == "finished") break;
+    }
+    return steps;
+  };
+  const auto sa = collect(*a), sb = collect(*b);
+  ASSERT_EQ(sa.size(), 6u);
+  ASSERT_EQ(sa.size(), sb.size());
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    EXPECT_EQ(sa[i], sb[i]);  // the same frame, serialised once
+    EXPECT_EQ(sa[i]["data"]["step"], i);
+    if (i > 0) {
+      EXPECT_GT(sa[i]["seq"].get<int>(), sa[i - 1]["seq"].get<int>());
+    }
+  }
+  // A resync request returns a fresh snapshot with the whole path.
+  a->ws.write(net::buffer(std::string(R"({"type":"resync"})")));
+  const auto snapshot = a->read();
+  EXPECT_EQ(snapshot["type"], "hello");
+  EXPECT_EQ(snapshot["data"]["path"].size(), 6u);
+}
+
+TEST_F(StreamTest, AViewerThatNeverReadsDoesNotStallTheSession) {
+  const int id = create_paused(400);
+  auto idle = connect(id);  // never reads
+  router_.handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume"));
+  for (int i = 0; i < 4000; ++i) {
+    if (body_json(router_.handle(request(http::verb::get, "/api/sessions/" + std::to_string(id))))["state"] ==
+        "finished")
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(body_json(router_.handle(request(http::verb::get, "/api/sessions/" + std::to_string(id))))["steps_done"],
+            400);
+}
+
+TEST_F(StreamTest, DeletingTheSessionSaysGoodbyeAndCloses) {
+  const int id = create_paused(5);
+  auto c = connect(id);
+  EXPECT_EQ(c->read()["type"], "hello");
+  router_.handle(request(http::verb::delete_, "/api/sessions/" + std::to_string(id)));
+  nlohmann::json last;
+  for (int i = 0; i < 10; ++i) {
+    last = c->read();
+    if (last["type"] == "goodbye") break;
+  }
+  EXPECT_EQ(last["type"], "goodbye");
+  beast::flat_buffer b;
+  beast::error_code ec;
+  c->ws.read(b, ec);
+  EXPECT_EQ(ec, websocket::error::closed);
+}
+
+TEST_F(StreamTest, ForeignOriginsAndUnknownSessionsAreRefused) {
+  const int id = create_paused(5);
+  EXPECT_THROW(connect(id, "http://evil.example"), beast::system_error);
+  EXPECT_THROW(connect(999), beast::system_error);
+  EXPECT_NO_THROW(connect(id, "http://127.0.0.1:" + std::to_string(server_->port())));
+}
+
+}  // namespace
+}  // namespace curio::server
