@@ -5,7 +5,7 @@ info:
   description: >
     Curio turns map images into terrain models learned by a curious simulated robot.
     This document covers what curio-server serves today: maps, exploration sessions, health,
-    metrics and the planner catalogue. WebSocket streaming and session results follow (issue 5).
+    metrics, the planner catalogue and WebSocket streams. Session results follow (issue 5).
     Every error is application/problem+json with a title and a detail that says how to fix it.
 servers:
   - url: http://127.0.0.1:8080
@@ -120,6 +120,19 @@ paths:
       summary: Stop and forget a session
       responses:
         "204": {description: Deleted}
+        "404": {$ref: "#/components/responses/Problem"}
+  /api/sessions/{id}/stream:
+    parameters: [{$ref: "#/components/parameters/SessionId"}]
+    get:
+      summary: >
+        WebSocket upgrade: the session's stream. Messages are JSON text frames
+        {type, session, seq, data}: "hello" (data = the session with its path; sent first and
+        after a client's {"type":"resync"}), "step" (data = the step: cell, labels, candidates with
+        weights and perplexities, topic weights, path perplexity), "state" (data.state), "dropped"
+        (count of frames this viewer missed), "goodbye" (reason) before the server closes.
+        Browsers must be same-origin.
+      responses:
+        "101": {description: Switching protocols}
         "404": {$ref: "#/components/responses/Problem"}
   /api/sessions/{id}/{action}:
     parameters:

@@ -161,7 +161,8 @@ TEST_F(SessionsTest, DeleteForgetsTheSession) {
 TEST_F(SessionsTest, SessionRoutesAreDocumented) {
   std::ifstream in(testing::source_dir() + "/api/openapi.yaml");
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  for (const char* path : {"  /api/sessions:", "  /api/sessions/{id}:", "  /api/sessions/{id}/{action}:"})
+  for (const char* path : {"  /api/sessions:", "  /api/sessions/{id}:", "  /api/sessions/{id}/{action}:",
+                           "  /api/sessions/{id}/stream:"})
     EXPECT_NE(doc.find(path), std::string::npos) << path;
 }
 
