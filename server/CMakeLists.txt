@@ -6,6 +6,7 @@ add_library(curio_server_lib
   http/static_files.cc
   http/http_server.cc
   store/map_store.cc
+  store/session_store.cc
   app/map_service.cc
   app/session_manager.cc
   stream/stream_hub.cc

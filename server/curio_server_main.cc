@@ -80,12 +80,19 @@ int main(int argc, char** argv) {
                                    curio::features::load_orb_dictionary(vocab + "/orb-5000.dict"), limits);
     curio::server::Router router;
     maps.register_routes(router);
-    curio::server::SessionManager sessions(io, pool, maps);
+    curio::server::SessionStore session_store(data_dir);
+    curio::server::SessionManager sessions(io, pool, maps, {}, &session_store);
     curio::server::StreamHub hub;
     sessions.set_stream_hub(&hub);
     sessions.register_routes(router);
     maps.resume_pending();
     if (demo) add_demo_maps(store, maps, demo_data);
+    // Sessions come back once their maps' words are extracted; a thread of its
+    // own, because waiting on the pool from inside the pool could deadlock it.
+    std::thread restorer([&] {
+      maps.wait_idle();
+      sessions.restore();
+    });
     curio::server::StaticFiles files(static_root);
     auto& metrics = maps.metrics();
     curio::server::HttpServer server(io, {net::ip::make_address(bind), port}, router, &files, http_limits,
@@ -110,6 +117,7 @@ int main(int argc, char** argv) {
     for (unsigned i = 1; i < io_threads; ++i) threads.emplace_back([&io] { io.run(); });
     io.run();
     for (auto& t : threads) t.join();
+    restorer.join();
     pool.join();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "curio-server: %s\n", e.what());

@@ -129,8 +129,55 @@ nlohmann::json step_json(const StepRecord& r, const CellGrid& grid) {
 }
 
 SessionManager::SessionManager(boost::asio::io_context& io, boost::asio::thread_pool& workers, MapService& maps,
-                               SessionLimits limits)
-    : io_(io), workers_(workers), maps_(maps), limits_(limits) {}
+                               SessionLimits limits, SessionStore* store)
+    : io_(io), workers_(workers), maps_(maps), limits_(limits), store_(store) {}
+
+void SessionManager::persist(Session& s) {
+  if (!store_) return;
+  std::string state, error;
+  std::size_t steps = 0;
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    state = s.state;
+    error = s.error;
+    steps = s.steps_done;
+  }
+  store_->update(s.id, state, static_cast<std::int64_t>(steps), error);
+}
+
+void SessionManager::restore() {
+  if (!store_) return;
+  for (const SessionRecord& r : store_->list()) {
+    auto words = maps_.words(r.map_id);
+    const std::string state = r.state == "running" ? "interrupted" : r.state;
+    if (!words) {
+      store_->update(r.id, "failed", r.steps_done, "its map is gone or its words could not be extracted");
+      continue;
+    }
+    try {
+      const auto request = nlohmann::json::parse(r.request_json);
+      auto s = std::make_shared<Session>(io_, r.id, r.map_id, session_params(request, words->grid()), words);
+      for (std::int64_t i = 0; i < r.steps_done && !s->run->finished(); ++i) {
+        const StepRecord& step = s->run->step();
+        s->path.push_back(step.cell);
+        s->last_step = step_json(step, words->grid());
+      }
+      s->steps_done = s->run->records().size();
+      s->state = state;
+      s->error = r.error;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        sessions_[s->id] = s;
+        next_id_ = std::max(next_id_, s->id + 1);
+      }
+      persist(*s);
+    } catch (const std::exception& e) {
+      store_->update(r.id, "failed", r.steps_done, std::string("could not be restored: ") + e.what());
+    } catch (const HttpProblem& p) {
+      store_->update(r.id, "failed", r.steps_done, "could not be restored: " + p.detail);
+    }
+  }
+}
 
 SessionManager::~SessionManager() { shutdown(); }
 
@@ -145,7 +192,7 @@ void SessionManager::shutdown() {
     if (s->state == "running") s->state = "interrupted";
     s->timer.cancel();
   }
-  for (auto& s : all)
+  for (auto& s : all) {
     for (;;) {
       {
         std::lock_guard<std::mutex> lock(s->mutex);
@@ -153,6 +200,8 @@ void SessionManager::shutdown() {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+    persist(*s);
+  }
 }
 
 std::shared_ptr<Session> SessionManager::find(std::int64_t id) {
@@ -211,6 +260,7 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
                       : std::chrono::steady_clock::duration(s->params.period) - elapsed);
     }
   }
+  persist(*s);
   if (!frame.is_null() && observer_) observer_(s->id, frame);
   if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
   if (finished || !failure.empty()) publish_state(*s);
@@ -262,7 +312,8 @@ nlohmann::json SessionManager::create(const nlohmann::json& body) {
       throw HttpProblem{http::status::service_unavailable, "Too many sessions",
                         "the server holds " + std::to_string(limits_.max_sessions) +
                             " sessions, its limit: delete finished ones first"};
-    s = std::make_shared<Session>(io_, next_id_++, map_id, p, words);
+    const std::int64_t id = store_ ? store_->insert(map_id, body.dump(), "created") : next_id_++;
+    s = std::make_shared<Session>(io_, id, map_id, p, words);
     sessions_[s->id] = s;
   }
   if (field<bool>(body, "autostart", true)) {
@@ -270,6 +321,7 @@ nlohmann::json SessionManager::create(const nlohmann::json& body) {
     s->state = "running";
     schedule(s, std::chrono::steady_clock::duration::zero());
   }
+  persist(*s);
   return info(*s);
 }
 
@@ -327,6 +379,7 @@ void SessionManager::register_routes(Router& router) {
                           "'" + action + "' is not a session action: use pause, resume, step or stop"};
       }
     }
+    persist(*s);
     publish_state(*s);
     return json_response(http::status::accepted, info(*s));
   });
@@ -341,6 +394,7 @@ void SessionManager::register_routes(Router& router) {
       std::lock_guard<std::mutex> lock(mutex_);
       sessions_.erase(s->id);  // a step in flight keeps the session alive until it ends
     }
+    if (store_) store_->remove(s->id);
     if (hub_) hub_->close_session(s->id, "the session was deleted");
     return Response{http::status::no_content, 11};
   });

@@ -16,6 +16,7 @@
 
 #include "core/explore/exploration.h"
 #include "server/http/router.h"
+#include "server/store/session_store.h"
 #include "server/stream/stream_hub.h"
 
 namespace curio::server {
@@ -29,13 +30,20 @@ struct SessionLimits {
 
 class SessionManager {
  public:
+  // With a store, sessions are recorded and survive restarts (see restore()).
   SessionManager(boost::asio::io_context& io, boost::asio::thread_pool& workers, MapService& maps,
-                 SessionLimits limits = {});
+                 SessionLimits limits = {}, SessionStore* store = nullptr);
   ~SessionManager();
 
   void register_routes(Router& router);
-  // Stops every session's timer and waits for steps in flight (shutdown, tests).
+  // Stops every session's timer and waits for steps in flight; running
+  // sessions are recorded as interrupted (shutdown, tests).
   void shutdown();
+  // Rebuilds the stored sessions after a restart, once their maps' words are
+  // extracted: each replays its recorded steps from its seed (exact in budget
+  // mode); sessions that were running come back "interrupted", to be resumed.
+  // Call from a worker thread: replaying samples.
+  void restore();
 
   // Called after every step with the session id and the step as JSON (the
   // frame viewers will be sent); from a worker thread.
@@ -58,7 +66,9 @@ class SessionManager {
   boost::asio::thread_pool& workers_;
   MapService& maps_;
   SessionLimits limits_;
+  SessionStore* store_ = nullptr;
   void publish_state(Session& s);
+  void persist(Session& s);
   StepObserver observer_;
   StreamHub* hub_ = nullptr;
   std::mutex mutex_;

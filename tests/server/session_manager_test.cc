@@ -24,7 +24,8 @@ class SessionsTest : public ::testing::Test {
     store_ = std::make_unique<MapStore>(dir_);
     maps_ = std::make_unique<MapService>(*store_, pool_, features::load_texton_dictionary(testing::texton_dictionary()),
                                          features::load_orb_dictionary(testing::orb_dictionary()), ServiceLimits{});
-    sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_);
+    session_store_ = std::make_unique<SessionStore>(dir_);
+    sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_, SessionLimits{}, session_store_.get());
     sessions_->set_step_observer([this](std::int64_t id, const nlohmann::json& frame) {
       std::lock_guard<std::mutex> lock(frames_mutex_);
       frames_[id].push_back(frame);
@@ -81,6 +82,7 @@ class SessionsTest : public ::testing::Test {
   boost::asio::thread_pool pool_{2};
   std::unique_ptr<MapStore> store_;
   std::unique_ptr<MapService> maps_;
+  std::unique_ptr<SessionStore> session_store_;
   std::unique_ptr<SessionManager> sessions_;
   Router router_;
   std::thread io_thread_;
@@ -156,6 +158,37 @@ TEST_F(SessionsTest, DeleteForgetsTheSession) {
   EXPECT_EQ(body_json(call(http::verb::get, "/api/sessions"))["sessions"].size(), 1u);
   EXPECT_EQ(call(http::verb::delete_, "/api/sessions/" + std::to_string(id)).result(), http::status::no_content);
   EXPECT_EQ(call(http::verb::get, "/api/sessions/" + std::to_string(id)).result(), http::status::not_found);
+}
+
+TEST_F(SessionsTest, RestartKeepsSessionsAndResumesThemFromTheirLastState) {
+  const int paused = create({{"steps", 1000}, {"budget", 800}, {"period_ms", 2}, {"seed", 3}})["id"];
+  const int running = create({{"steps", 100000}, {"budget", 800}, {"period_ms", 2}})["id"];
+  wait_for(paused, [](const auto& s) { return s["steps_done"].template get<int>() >= 5; });
+  call(http::verb::post, "/api/sessions/" + std::to_string(paused) + "/pause");
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const auto before = get(paused);
+  wait_for(running, [](const auto& s) { return s["steps_done"].template get<int>() >= 3; });
+
+  // "Restart": a new manager over the same store.
+  sessions_->shutdown();
+  sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_, SessionLimits{}, session_store_.get());
+  router_ = Router();
+  maps_->register_routes(router_);
+  sessions_->register_routes(router_);
+  sessions_->restore();
+
+  const auto after = get(paused);
+  EXPECT_EQ(after["state"], "paused");
+  EXPECT_EQ(after["steps_done"], before["steps_done"]);
+  EXPECT_EQ(after["last_step"]["cell"], before["last_step"]["cell"]);  // replayed exactly
+  EXPECT_EQ(after["last_step"]["labels"], before["last_step"]["labels"]);
+  EXPECT_EQ(get(running)["state"], "interrupted");
+  const int at = get(running)["steps_done"];
+  EXPECT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(running) + "/resume").result(),
+            http::status::accepted);
+  wait_for(running, [&](const auto& s) { return s["steps_done"].template get<int>() > at + 2; });
+  // New sessions get fresh ids.
+  EXPECT_GT(create({{"steps", 3}, {"budget", 100}})["id"].get<int>(), running);
 }
 
 TEST_F(SessionsTest, SessionRoutesAreDocumented) {

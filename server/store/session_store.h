@@ -1,0 +1,41 @@
+// Sessions' durable records in the embedded store (the same SQLite file as the
+// maps): the request that created each one, its state and how many steps it
+// has taken. In budget mode that is enough to rebuild a session exactly after
+// a restart, by replaying its steps from the seed.
+#pragma once
+
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace curio::server {
+
+struct SessionRecord {
+  std::int64_t id = 0, map_id = 0;
+  std::string request_json;  // the creation body, validated
+  std::string state;
+  std::int64_t steps_done = 0;
+  std::string error;
+};
+
+class SessionStore {
+ public:
+  explicit SessionStore(const std::filesystem::path& data_dir);
+  ~SessionStore();
+  SessionStore(const SessionStore&) = delete;
+  SessionStore& operator=(const SessionStore&) = delete;
+
+  std::int64_t insert(std::int64_t map_id, const std::string& request_json, const std::string& state);
+  void update(std::int64_t id, const std::string& state, std::int64_t steps_done, const std::string& error);
+  void remove(std::int64_t id);
+  std::vector<SessionRecord> list() const;
+
+ private:
+  sqlite3* db_ = nullptr;
+  mutable std::mutex mutex_;
+};
+
+}  // namespace curio::server
