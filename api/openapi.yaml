@@ -5,7 +5,7 @@ info:
   description: >
     Curio turns map images into terrain models learned by a curious simulated robot.
     This document covers what curio-server serves today: maps, exploration sessions, health,
-    metrics, the planner catalogue and WebSocket streams. Session results follow (issue 5).
+    metrics, the planner catalogue, WebSocket streams and session results.
     Every error is application/problem+json with a title and a detail that says how to fix it.
 servers:
   - url: http://127.0.0.1:8080
@@ -134,6 +134,25 @@ paths:
       responses:
         "101": {description: Switching protocols}
         "404": {$ref: "#/components/responses/Problem"}
+  /api/sessions/{id}/results/{file}:
+    parameters:
+      - {$ref: "#/components/parameters/SessionId"}
+      - {name: file, in: path, required: true, schema: {type: string, enum: [summary.json, path.csv, labelling.png, path.png, model.curio]}}
+    get:
+      summary: >
+        A finished session's results: summary.json (path, MI and NMI against the map's labels and the
+        batch labelling, per word and per cell, a random-label baseline), path.csv, labelling.png (Z_p
+        with a legend), path.png (the path over the map), model.curio (docs/model-format.md)
+      responses:
+        "200": {description: The file, as a download}
+        "404": {$ref: "#/components/responses/Problem"}
+        "409": {$ref: "#/components/responses/Problem"}
+  /api/maps/{id}/comparison:
+    parameters: [{$ref: "#/components/parameters/MapId"}]
+    get:
+      summary: Every session on the map with its state and, when finished, its MI and NMI figures
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {type: object}}}}
   /api/sessions/{id}/{action}:
     parameters:
       - {$ref: "#/components/parameters/SessionId"}

@@ -20,6 +20,7 @@ add_library(curio_core
   eval/mutual_information.cc
   eval/topic_alignment.cc
   render/palette.cc
+  render/run_pictures.cc
   image/image_header.cc
   image/map_image.cc
   image/gimp_pattern.cc

@@ -81,7 +81,10 @@ int main(int argc, char** argv) {
     curio::server::Router router;
     maps.register_routes(router);
     curio::server::SessionStore session_store(data_dir);
-    curio::server::SessionManager sessions(io, pool, maps, {}, &session_store);
+    curio::server::SessionLimits session_limits;
+    session_limits.results_dir = data_dir + "/sessions";
+    session_limits.batch_cache = data_dir + "/cache";
+    curio::server::SessionManager sessions(io, pool, maps, session_limits, &session_store);
     curio::server::StreamHub hub;
     sessions.set_stream_hub(&hub);
     sessions.register_routes(router);

@@ -89,6 +89,15 @@ std::shared_ptr<const CellWords> MapService::words(std::int64_t id) {
   return it == words_.end() ? nullptr : it->second;
 }
 
+std::optional<GroundTruth> MapService::ground_truth(std::int64_t id) {
+  const auto r = store_.get(id);
+  const auto w = words(id);
+  if (!r || !r->has_labels || !w) return std::nullopt;
+  return ground_truth_from_labels(*w, load_label_image(store_.labels_path(id).string(), limits_.image));
+}
+
+cv::Mat MapService::image(std::int64_t id) { return load_map_image(store_.image_path(id).string(), limits_.image).bgr; }
+
 void MapService::resume_pending() {
   for (const MapRecord& r : store_.list()) {
     if (r.status == "failed") continue;

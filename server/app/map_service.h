@@ -12,6 +12,7 @@
 
 #include "core/features/dictionaries.h"
 #include "core/image/map_image.h"
+#include "core/explore/run_evaluation.h"
 #include "core/words/cell_words.h"
 #include "server/http/router.h"
 #include "server/store/map_store.h"
@@ -45,6 +46,10 @@ class MapService {
 
   // The map's words once extracted (shared, read-only), else nullptr.
   std::shared_ptr<const CellWords> words(std::int64_t id);
+  // The map's ground truth at its words, if it has a label image (else nullopt).
+  std::optional<GroundTruth> ground_truth(std::int64_t id);
+  // The uploaded image as 8-bit BGR (for pictures of results).
+  cv::Mat image(std::int64_t id);
   ServiceMetrics& metrics() { return metrics_; }
 
  private:

@@ -3,7 +3,12 @@
 #include <boost/asio/post.hpp>
 #include <thread>
 
+#include "core/model/model_file.h"
+#include "core/render/run_pictures.h"
 #include "server/app/map_service.h"
+
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 namespace curio::server {
 
@@ -264,6 +269,66 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
   if (!frame.is_null() && observer_) observer_(s->id, frame);
   if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
   if (finished || !failure.empty()) publish_state(*s);
+  if (finished && failure.empty() && !limits_.results_dir.empty()) {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    if (!s->in_flight) {
+      s->in_flight = true;  // results hold the run too
+      boost::asio::post(workers_, [this, s] { compute_results(s); });
+    }
+  }
+}
+
+std::filesystem::path SessionManager::results_path(std::int64_t id, const std::string& file) const {
+  return std::filesystem::path(limits_.results_dir) / std::to_string(id) / file;
+}
+
+void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
+  // The end of a run: Z_p, MI/NMI against the map's labels and the batch
+  // labelling, pictures and files — written where the store keeps them, so a
+  // restart finds them intact.
+  nlohmann::json summary;
+  try {
+    const auto truth = maps_.ground_truth(s->map_id);
+    const auto batch = batch_reference_labels(s->words, s->params.model, BatchOptions{}, s->params.seed,
+                                              limits_.batch_cache);
+    LabelingOptions labelling;
+    labelling.delta = s->params.model.delta;
+    labelling.shape = s->params.model.shape;
+    const TopicWordModel phi = s->run->model().topic_word_model();
+    const RunEvaluation eval = evaluate_run(phi, *s->words, labelling, s->params.seed, truth ? &*truth : nullptr, &batch);
+    const auto dir = results_path(s->id, "");
+    std::filesystem::create_directories(dir);
+    const auto agreement = [](const std::optional<Agreement>& a) -> nlohmann::json {
+      if (!a) return nullptr;
+      return {{"mi_bits", a->mi_bits}, {"nmi", a->nmi}};
+    };
+    nlohmann::json path = nlohmann::json::array();
+    for (CellId c : s->run->path()) path.push_back({s->words->grid().coord(c).col, s->words->grid().coord(c).row});
+    summary = {{"session", s->id}, {"map_id", s->map_id}, {"planner", s->params.planner},
+               {"steps", s->run->records().size()}, {"seed", s->params.seed}, {"path", path},
+               {"vs_truth", {{"words", agreement(eval.truth_words)}, {"cells", agreement(eval.truth_cells)},
+                             {"random_labels_words", agreement(eval.random_truth_words)}}},
+               {"vs_batch", {{"words", agreement(eval.batch_words)}, {"cells", agreement(eval.batch_cells)}}}};
+    std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
+    write_path_csv((dir / "path.csv").string(), *s->run);
+    save_model_file((dir / "model.curio").string(), phi);
+    std::vector<std::string> legend;
+    for (int k = 0; k < phi.num_topics; ++k) legend.push_back("topic " + std::to_string(k));
+    cv::imwrite((dir / "labelling.png").string(),
+                render_labelling(s->words->grid(), eval.map.cell_labels, eval.colour_of_topic,
+                                 "Z_p after " + std::to_string(s->run->records().size()) + " steps of " + s->params.planner,
+                                 legend));
+    cv::imwrite((dir / "path.png").string(), render_path(maps_.image(s->map_id), *s->run, eval.colour_of_topic));
+  } catch (const std::exception& e) {
+    summary = {{"error", std::string("results could not be computed: ") + e.what()}};
+    std::filesystem::create_directories(results_path(s->id, ""));
+    std::ofstream(results_path(s->id, "summary.json")) << summary.dump(2) << '\n';
+  }
+  {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    s->in_flight = false;
+  }
+  if (hub_) hub_->publish(s->id, "results", summary.dump());
 }
 
 void SessionManager::publish_state(Session& s) {
@@ -383,6 +448,51 @@ void SessionManager::register_routes(Router& router) {
     publish_state(*s);
     return json_response(http::status::accepted, info(*s));
   });
+  router.add(http::verb::get, "/api/sessions/{id}/results/{file}", [this](const Request&, const RouteMatch& m) {
+    const auto s = find(session_id(m));
+    const std::string& file = m.params.at("file");
+    static const std::map<std::string, std::string> kTypes = {{"summary.json", "application/json"},
+                                                              {"path.csv", "text/csv"},
+                                                              {"labelling.png", "image/png"},
+                                                              {"path.png", "image/png"},
+                                                              {"model.curio", "application/octet-stream"}};
+    const auto type = kTypes.find(file);
+    if (type == kTypes.end())
+      throw HttpProblem{http::status::not_found, "Unknown result",
+                        "'" + file + "' is not a result: use summary.json, path.csv, labelling.png, path.png or model.curio"};
+    std::ifstream in(results_path(s->id, file), std::ios::binary);
+    if (!in)
+      throw HttpProblem{http::status::conflict, "Results not ready",
+                        "results exist once the session has finished and its map is labelled: watch for the "
+                        "\"results\" frame or poll this URL"};
+    Response r = bytes_response(http::status::ok, {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()},
+                                type->second);
+    r.set(http::field::content_disposition,
+          "attachment; filename=\"session-" + std::to_string(s->id) + "-" + file + "\"");
+    return r;
+  });
+  router.add(http::verb::get, "/api/maps/{id}/comparison", [this](const Request&, const RouteMatch& m) {
+    const std::int64_t map = session_id(m);
+    std::vector<std::shared_ptr<Session>> all;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto& [id, s] : sessions_)
+        if (s->map_id == map) all.push_back(s);
+    }
+    nlohmann::json rows = nlohmann::json::array();
+    for (auto& s : all) {
+      nlohmann::json row = info(*s);
+      row.erase("last_step");
+      std::ifstream in(results_path(s->id, "summary.json"));
+      const auto summary = nlohmann::json::parse(in, nullptr, false);
+      if (!summary.is_discarded()) {
+        row["vs_truth"] = summary.value("vs_truth", nlohmann::json());
+        row["vs_batch"] = summary.value("vs_batch", nlohmann::json());
+      }
+      rows.push_back(std::move(row));
+    }
+    return json_response(http::status::ok, {{"map_id", map}, {"sessions", rows}});
+  });
   router.add(http::verb::delete_, "/api/sessions/{id}", [this](const Request&, const RouteMatch& m) {
     const auto s = find(session_id(m));
     {
@@ -395,6 +505,10 @@ void SessionManager::register_routes(Router& router) {
       sessions_.erase(s->id);  // a step in flight keeps the session alive until it ends
     }
     if (store_) store_->remove(s->id);
+    if (!limits_.results_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::remove_all(results_path(s->id, ""), ec);
+    }
     if (hub_) hub_->close_session(s->id, "the session was deleted");
     return Response{http::status::no_content, 11};
   });

@@ -26,6 +26,10 @@ class MapService;
 struct SessionLimits {
   std::size_t max_sessions = 64;
   int max_steps = 100000;
+  // Where finished sessions' results go (summary.json, path.csv, labelling.png,
+  // model.curio under <dir>/<id>/), and the Z_b cache; empty: no results.
+  std::string results_dir;
+  std::string batch_cache;
 };
 
 class SessionManager {
@@ -61,6 +65,8 @@ class SessionManager {
   std::shared_ptr<Session> find(std::int64_t id);
   void schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay);
   void run_step(const std::shared_ptr<Session>& s, bool single);
+  void compute_results(const std::shared_ptr<Session>& s);
+  std::filesystem::path results_path(std::int64_t id, const std::string& file) const;
 
   boost::asio::io_context& io_;
   boost::asio::thread_pool& workers_;

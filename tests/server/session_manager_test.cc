@@ -25,7 +25,9 @@ class SessionsTest : public ::testing::Test {
     maps_ = std::make_unique<MapService>(*store_, pool_, features::load_texton_dictionary(testing::texton_dictionary()),
                                          features::load_orb_dictionary(testing::orb_dictionary()), ServiceLimits{});
     session_store_ = std::make_unique<SessionStore>(dir_);
-    sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_, SessionLimits{}, session_store_.get());
+    limits_.results_dir = (dir_ / "sessions").string();
+    limits_.batch_cache = (dir_ / "cache").string();
+    sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_, limits_, session_store_.get());
     sessions_->set_step_observer([this](std::int64_t id, const nlohmann::json& frame) {
       std::lock_guard<std::mutex> lock(frames_mutex_);
       frames_[id].push_back(frame);
@@ -33,11 +35,15 @@ class SessionsTest : public ::testing::Test {
     maps_->register_routes(router_);
     sessions_->register_routes(router_);
     io_thread_ = std::thread([this] { io_.run(); });
-    cv::Mat img(128, 128, CV_8UC3);
+    cv::Mat img(128, 128, CV_8UC3), labels(128, 128, CV_8UC1, cv::Scalar(0));
     cv::randu(img, 0, 255);
-    std::vector<unsigned char> png;
+    img(cv::Rect(0, 0, 64, 128)).setTo(cv::Scalar(20, 200, 40));  // two halves: a map with some structure
+    labels(cv::Rect(0, 0, 64, 128)).setTo(cv::Scalar(1));
+    std::vector<unsigned char> png, label_png;
     cv::imencode(".png", img, png);
+    cv::imencode(".png", labels, label_png);
     map_id_ = body_json(call(http::verb::post, "/api/maps?name=m", {png.begin(), png.end()}))["id"].get<int>();
+    call(http::verb::put, "/api/maps/" + std::to_string(map_id_) + "/labels", {label_png.begin(), label_png.end()});
     maps_->wait_idle();
   }
   void TearDown() override {
@@ -82,6 +88,7 @@ class SessionsTest : public ::testing::Test {
   boost::asio::thread_pool pool_{2};
   std::unique_ptr<MapStore> store_;
   std::unique_ptr<MapService> maps_;
+  SessionLimits limits_;
   std::unique_ptr<SessionStore> session_store_;
   std::unique_ptr<SessionManager> sessions_;
   Router router_;
@@ -191,11 +198,37 @@ TEST_F(SessionsTest, RestartKeepsSessionsAndResumesThemFromTheirLastState) {
   EXPECT_GT(create({{"steps", 3}, {"budget", 100}})["id"].get<int>(), running);
 }
 
+TEST_F(SessionsTest, FinishedSessionsHaveResultsAndAComparison) {
+  const int id = create({{"steps", 10}, {"budget", 2000}, {"period_ms", 1}, {"K", 3}})["id"];
+  const std::string base = "/api/sessions/" + std::to_string(id) + "/results/";
+  Response summary;
+  for (int i = 0; i < 2000; ++i) {
+    summary = call(http::verb::get, base + "summary.json");
+    if (summary.result() == http::status::ok) break;
+    EXPECT_EQ(summary.result(), http::status::conflict);  // not ready yet
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(summary.result(), http::status::ok);
+  const auto s = body_json(summary);
+  EXPECT_EQ(s["steps"], 10);
+  EXPECT_TRUE(s["vs_truth"]["words"].contains("mi_bits"));
+  EXPECT_TRUE(s["vs_batch"]["words"].contains("nmi"));
+  EXPECT_EQ(call(http::verb::get, base + "labelling.png").body().substr(1, 3), "PNG");
+  EXPECT_EQ(call(http::verb::get, base + "path.png").body().substr(1, 3), "PNG");
+  EXPECT_EQ(call(http::verb::get, base + "model.curio").body().rfind("curio-topic-model", 0), 0u);
+  EXPECT_NE(call(http::verb::get, base + "path.csv").body().find("step,col,row"), std::string::npos);
+  EXPECT_EQ(call(http::verb::get, base + "secrets.txt").result(), http::status::not_found);
+  const auto cmp = body_json(call(http::verb::get, "/api/maps/" + std::to_string(map_id_) + "/comparison"));
+  ASSERT_EQ(cmp["sessions"].size(), 1u);
+  EXPECT_TRUE(cmp["sessions"][0]["vs_truth"]["words"].contains("mi_bits"));
+}
+
 TEST_F(SessionsTest, SessionRoutesAreDocumented) {
   std::ifstream in(testing::source_dir() + "/api/openapi.yaml");
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   for (const char* path : {"  /api/sessions:", "  /api/sessions/{id}:", "  /api/sessions/{id}/{action}:",
-                           "  /api/sessions/{id}/stream:"})
+                           "  /api/sessions/{id}/stream:", "  /api/sessions/{id}/results/{file}:",
+                           "  /api/maps/{id}/comparison:"})
     EXPECT_NE(doc.find(path), std::string::npos) << path;
 }
 

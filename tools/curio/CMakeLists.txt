@@ -13,7 +13,6 @@ add_executable(curio
   map_words.cc
   explore_command.cc
   explore_options.cc
-  run_output.cc
   sweep_command.cc
   sweep_table.cc
   line_chart.cc)

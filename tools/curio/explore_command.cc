@@ -11,7 +11,7 @@
 #include "tools/curio/explore_options.h"
 #include "tools/curio/map_words.h"
 #include "tools/curio/progress_bar.h"
-#include "tools/curio/run_output.h"
+#include "core/render/run_pictures.h"
 
 namespace curio::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "tools/curio/run_output.h"
+#include "core/render/run_pictures.h"
 
 #include <cstdio>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "core/model/frozen_labeler.h"
 #include "core/render/palette.h"
 
-namespace curio::cli {
+namespace curio {
 namespace {
 
 cv::Scalar bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
@@ -121,4 +121,4 @@ void write_path_csv(const std::string& path, const Exploration& run) {
   }
 }
 
-}  // namespace curio::cli
+}  // namespace curio

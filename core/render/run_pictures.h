@@ -1,5 +1,6 @@
-// Pictures and tables of a finished exploration run: the path over the map
-// with the online labels, the full-map labelling with a legend, the path CSV.
+// Pictures and tables of a finished exploration run — the path over the map
+// with the online labels, the full-map labelling with a legend, the path CSV —
+// shared by the command line and the server.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -9,7 +10,7 @@
 #include "core/explore/exploration.h"
 #include "core/explore/run_evaluation.h"
 
-namespace curio::cli {
+namespace curio {
 
 // The map dimmed, visited cells tinted by their online majority label, and
 // the path drawn from blue (start) to red (now) with the robot's position.
@@ -26,4 +27,4 @@ cv::Mat side_by_side(const std::vector<cv::Mat>& images);
 
 void write_path_csv(const std::string& path, const Exploration& run);
 
-}  // namespace curio::cli
+}  // namespace curio
