@@ -240,6 +240,9 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     failure = e.what();
   }
   const bool finished = s->run->finished();
+  // Publish before the next step can be scheduled, so frames leave in step order.
+  if (!frame.is_null() && observer_) observer_(s->id, frame);
+  if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
   {
     std::lock_guard<std::mutex> lock(s->mutex);
     s->in_flight = false;
@@ -254,9 +257,9 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     } else if (finished) {
       s->state = "finished";
     } else if (!single && s->state == "running") {
-      // A step that overran its period is reported late and the next one starts
-      // at once; none is skipped.
-      // Steps start a period apart; in wall-clock mode refinement itself fills the period.
+      // Steps start a period apart (in wall-clock mode refinement itself fills
+      // the period); a step that overran is counted late and the next starts
+      // at once — none is skipped.
       const auto elapsed = std::chrono::steady_clock::now() - t0;
       const bool late = s->params.mode == StepMode::kBudget && elapsed > s->params.period;
       if (late) ++s->late_steps;
@@ -266,8 +269,6 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     }
   }
   persist(*s);
-  if (!frame.is_null() && observer_) observer_(s->id, frame);
-  if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
   if (finished || !failure.empty()) publish_state(*s);
   if (finished && failure.empty() && !limits_.results_dir.empty()) {
     std::lock_guard<std::mutex> lock(s->mutex);
@@ -309,7 +310,6 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
                {"vs_truth", {{"words", agreement(eval.truth_words)}, {"cells", agreement(eval.truth_cells)},
                              {"random_labels_words", agreement(eval.random_truth_words)}}},
                {"vs_batch", {{"words", agreement(eval.batch_words)}, {"cells", agreement(eval.batch_cells)}}}};
-    std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
     write_path_csv((dir / "path.csv").string(), *s->run);
     save_model_file((dir / "model.curio").string(), phi);
     std::vector<std::string> legend;
@@ -319,6 +319,9 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
                                  "Z_p after " + std::to_string(s->run->records().size()) + " steps of " + s->params.planner,
                                  legend));
     cv::imwrite((dir / "path.png").string(), render_path(maps_.image(s->map_id), *s->run, eval.colour_of_topic));
+    // Last, atomically: its presence says the results are complete.
+    std::ofstream((dir / "summary.json.tmp")) << summary.dump(2) << '\n';
+    std::filesystem::rename(dir / "summary.json.tmp", dir / "summary.json");
   } catch (const std::exception& e) {
     summary = {{"error", std::string("results could not be computed: ") + e.what()}};
     std::filesystem::create_directories(results_path(s->id, ""));
