@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
   app.add_option("--workers", workers, "threads for word extraction and sampling")->check(CLI::Range(1u, 256u))->capture_default_str();
   app.add_option("--max-upload-mib", upload_mib, "largest upload accepted")->check(CLI::Range(1, 4096))->capture_default_str();
   app.add_option("--max-connections", http_limits.max_connections, "open connections at most")->capture_default_str();
+  app.add_option("--token", http_limits.access_token,
+                 "require this access token for every change and every stream (default: none; "
+                 "also read from $CURIO_TOKEN)")
+      ->envname("CURIO_TOKEN");
   app.add_flag("--demo", demo, "upload the demo maps into an empty store (needs scripts/fetch-data.sh)");
   app.add_option("--demo-data", demo_data, "where scripts/fetch-data.sh put the imagery")->capture_default_str();
   CLI11_PARSE(app, argc, argv);

@@ -74,6 +74,12 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec) return close();
     started_ = std::chrono::steady_clock::now();
     const auto& req = parser_->get();
+    // Checked on the header, before an unauthorised upload's body is read.
+    if (!authorised(req))
+      return reply(problem_response(http::status::unauthorized, "Access token required",
+                                    "this server requires its access token for changes and streams: send "
+                                    "'Authorization: Bearer <token>' (or ?token=<token> on a WebSocket URL)"),
+                   false);
     std::size_t limit = state_->api.body_limit(req.method(), req.target());
     if (limit == 0) limit = 64 * 1024;  // unknown routes still get a bounded read before their 404
     if (const auto length = parser_->content_length(); length && *length > limit) {
@@ -111,6 +117,18 @@ class Session : public std::enable_shared_from_this<Session> {
     }
     res.set(http::field::server, "curio-server");
     reply(std::move(res), req.keep_alive());
+  }
+
+  template <typename Header>
+  bool authorised(const Header& req) const {
+    const std::string& token = state_->limits.access_token;
+    if (token.empty()) return true;
+    const bool reads = req.method() == http::verb::get || req.method() == http::verb::head;
+    if (reads && !beast::websocket::is_upgrade(req)) return true;
+    if (req[http::field::authorization] == "Bearer " + token) return true;
+    const auto query = split_target(req.target()).second;
+    const auto it = query.find("token");
+    return it != query.end() && it->second == token;
   }
 
   void reply(Response res, bool keep_alive) {

@@ -20,6 +20,9 @@ struct HttpLimits {
   std::size_t max_header_bytes = 16 * 1024;
   std::chrono::seconds idle_timeout{30};
   std::size_t max_connections = 1024;
+  // When set, every mutating API request and every stream must carry it, as
+  // "Authorization: Bearer <token>" or (for browsers' WebSockets) ?token=<token>.
+  std::string access_token;
 };
 
 // Takes over a connection whose request asks to upgrade to WebSocket; returns

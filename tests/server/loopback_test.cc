@@ -34,6 +34,8 @@ class Loopback : public ::testing::Test {
     files_ = std::make_unique<StaticFiles>(dir_ / "web");
     HttpLimits http_limits;
     http_limits.max_header_bytes = 4096;
+    if (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()).find("Token") != std::string::npos)
+      http_limits.access_token = "s3cret";
     server_ = std::make_unique<HttpServer>(io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), router_,
                                            files_.get(), http_limits);
     server_->start();
@@ -121,6 +123,16 @@ TEST_F(Loopback, OversizedBodiesAndHeadersAreRefused) {
   http::response<http::string_body> res;
   http::read(s, buffer, res);
   EXPECT_EQ(res.result(), http::status::request_header_fields_too_large);
+}
+
+TEST_F(Loopback, TokenGuardsChangesButNotReads) {
+  EXPECT_EQ(send(http::verb::get, "/api/health").result(), http::status::ok);
+  const auto refused = send(http::verb::post, "/api/maps?name=x", "GIF89a");
+  EXPECT_EQ(refused.result(), http::status::unauthorized);
+  EXPECT_NE(refused.body().find("Bearer"), std::string::npos);
+  EXPECT_EQ(send(http::verb::post, "/api/maps?name=x&token=s3cret", "GIF89a").result(),
+            http::status::unsupported_media_type);  // past the token check
+  EXPECT_EQ(send(http::verb::post, "/api/maps?name=x&token=wrong", "GIF89a").result(), http::status::unauthorized);
 }
 
 TEST_F(Loopback, GarbageDoesNotCrashTheServer) {
