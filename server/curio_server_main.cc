@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
     curio::server::SessionManager sessions(io, pool, maps, session_limits, &session_store);
     curio::server::StreamHub hub;
     sessions.set_stream_hub(&hub);
+    maps.add_metrics_source([&sessions] { return sessions.metrics_text(); });
     sessions.register_routes(router);
     maps.resume_pending();
     if (demo) add_demo_maps(store, maps, demo_data);

@@ -168,6 +168,7 @@ std::string MapService::metrics_text() {
   gauge("curio_http_errors_total", "HTTP responses with status >= 400.", static_cast<double>(metrics_.errors), "counter");
   gauge("curio_http_request_seconds_sum", "Total time spent answering requests.",
         metrics_.latency_micros_total.load() / 1e6, "counter");
+  for (const auto& source : metrics_sources_) s += source();
   return s;
 }
 

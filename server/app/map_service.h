@@ -5,6 +5,8 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
+#include <vector>
 #include <boost/asio/thread_pool.hpp>
 #include <map>
 #include <memory>
@@ -51,6 +53,8 @@ class MapService {
   // The uploaded image as 8-bit BGR (for pictures of results).
   cv::Mat image(std::int64_t id);
   ServiceMetrics& metrics() { return metrics_; }
+  // More Prometheus lines for /api/metrics (the sessions' figures).
+  void add_metrics_source(std::function<std::string()> source) { metrics_sources_.push_back(std::move(source)); }
 
  private:
   void extract(std::int64_t id);
@@ -65,6 +69,7 @@ class MapService {
   std::mutex mutex_;
   std::map<std::int64_t, std::shared_ptr<const CellWords>> words_;
   std::atomic<int> pending_{0};
+  std::vector<std::function<std::string()>> metrics_sources_;
 };
 
 }  // namespace curio::server

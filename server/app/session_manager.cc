@@ -240,6 +240,7 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     failure = e.what();
   }
   const bool finished = s->run->finished();
+  if (!frame.is_null()) ++steps_total_;
   // Publish before the next step can be scheduled, so frames leave in step order.
   if (!frame.is_null() && observer_) observer_(s->id, frame);
   if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
@@ -262,7 +263,10 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
       // at once — none is skipped.
       const auto elapsed = std::chrono::steady_clock::now() - t0;
       const bool late = s->params.mode == StepMode::kBudget && elapsed > s->params.period;
-      if (late) ++s->late_steps;
+      if (late) {
+        ++s->late_steps;
+        ++late_total_;
+      }
       schedule(s, s->params.mode == StepMode::kWallClock || late
                       ? std::chrono::steady_clock::duration::zero()
                       : std::chrono::steady_clock::duration(s->params.period) - elapsed);
@@ -342,6 +346,32 @@ void SessionManager::publish_state(Session& s) {
     state = s.state;
   }
   hub_->publish(s.id, "state", nlohmann::json{{"state", state}}.dump());
+}
+
+std::string SessionManager::metrics_text() {
+  std::map<std::string, int> by_state;
+  for (const char* st : {"created", "running", "paused", "finished", "failed", "interrupted"}) by_state[st] = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& [id, s] : sessions_) {
+      std::lock_guard<std::mutex> session_lock(s->mutex);
+      ++by_state[s->state];
+    }
+  }
+  std::string out = "# HELP curio_sessions Exploration sessions by state.\n# TYPE curio_sessions gauge\n";
+  for (const auto& [state, n] : by_state) out += "curio_sessions{state=\"" + state + "\"} " + std::to_string(n) + "\n";
+  out += "# HELP curio_session_steps_total Steps taken by all sessions.\n# TYPE curio_session_steps_total counter\n"
+         "curio_session_steps_total " + std::to_string(steps_total_.load()) + "\n";
+  out += "# HELP curio_session_late_steps_total Steps that overran their period.\n"
+         "# TYPE curio_session_late_steps_total counter\ncurio_session_late_steps_total " +
+         std::to_string(late_total_.load()) + "\n";
+  if (hub_) {
+    out += "# HELP curio_viewers Open stream viewers.\n# TYPE curio_viewers gauge\ncurio_viewers " +
+           std::to_string(hub_->viewers()) + "\n";
+    out += "# HELP curio_dropped_frames_total Frames slow viewers missed.\n# TYPE curio_dropped_frames_total counter\n"
+           "curio_dropped_frames_total " + std::to_string(hub_->dropped()) + "\n";
+  }
+  return out;
 }
 
 std::string SessionManager::snapshot_json(std::int64_t id) {

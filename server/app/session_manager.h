@@ -8,6 +8,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/thread_pool.hpp>
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -55,6 +56,8 @@ class SessionManager {
   void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
   // Where step frames and state changes are published for viewers.
   void set_stream_hub(StreamHub* hub) { hub_ = hub; }
+  // Prometheus lines: sessions by state, steps, late steps, viewers, dropped frames.
+  std::string metrics_text();
   // The session as JSON with its path so far, for a viewer's hello; "" if unknown.
   std::string snapshot_json(std::int64_t id);
 
@@ -80,6 +83,7 @@ class SessionManager {
   std::mutex mutex_;
   std::map<std::int64_t, std::shared_ptr<Session>> sessions_;
   std::int64_t next_id_ = 1;
+  std::atomic<std::uint64_t> steps_total_{0}, late_total_{0};
 };
 
 // Parameters of a new session from its JSON body; throws HttpProblem (422)

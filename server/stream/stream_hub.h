@@ -4,6 +4,7 @@
 // (and is told how many) instead of stalling the session or growing memory.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -35,11 +36,15 @@ class StreamHub {
   void close_all(const std::string& reason);
   std::size_t viewers() const;
   std::uint64_t last_sequence(std::int64_t session) const;
+  // Frames viewers dropped because they were too slow, over all viewers.
+  void count_dropped(std::uint64_t n) { dropped_ += n; }
+  std::uint64_t dropped() const { return dropped_.load(); }
 
  private:
   mutable std::mutex mutex_;
   std::map<std::int64_t, std::map<const Viewer*, std::weak_ptr<Viewer>>> viewers_;
   std::map<std::int64_t, std::uint64_t> sequence_;
+  std::atomic<std::uint64_t> dropped_{0};
 };
 
 }  // namespace curio::server

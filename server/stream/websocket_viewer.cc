@@ -41,7 +41,9 @@ void WebsocketViewer::send_snapshot() {
 void WebsocketViewer::deliver(Frame frame) {
   net::post(ws_.get_executor(), [self = shared_from_this(), frame = std::move(frame)]() mutable {
     if (self->closing_) return;
+    const auto before = self->queue_.dropped_total();
     self->queue_.push(std::move(frame));
+    if (self->queue_.dropped_total() != before) self->hub_.count_dropped(self->queue_.dropped_total() - before);
     self->write_next();
   });
 }

@@ -218,6 +218,9 @@ TEST_F(SessionsTest, FinishedSessionsHaveResultsAndAComparison) {
   EXPECT_EQ(call(http::verb::get, base + "model.curio").body().rfind("curio-topic-model", 0), 0u);
   EXPECT_NE(call(http::verb::get, base + "path.csv").body().find("step,col,row"), std::string::npos);
   EXPECT_EQ(call(http::verb::get, base + "secrets.txt").result(), http::status::not_found);
+  const std::string metrics = sessions_->metrics_text();
+  EXPECT_NE(metrics.find("curio_sessions{state=\"finished\"} 1"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("curio_session_steps_total 10"), std::string::npos) << metrics;
   const auto cmp = body_json(call(http::verb::get, "/api/maps/" + std::to_string(map_id_) + "/comparison"));
   ASSERT_EQ(cmp["sessions"].size(), 1u);
   EXPECT_TRUE(cmp["sessions"][0]["vs_truth"]["words"].contains("mi_bits"));
