@@ -11,3 +11,8 @@ target_compile_definitions(curio_bench_words PRIVATE CURIO_SOURCE_DIR="${PROJECT
 add_executable(curio_bench_exploration exploration_bench.cc)
 target_link_libraries(curio_bench_exploration PRIVATE curio_core benchmark::benchmark)
 target_compile_options(curio_bench_exploration PRIVATE ${CURIO_WARNINGS})
+
+add_executable(curio_bench_server server_bench.cc)
+target_link_libraries(curio_bench_server PRIVATE curio_server_lib)
+target_compile_options(curio_bench_server PRIVATE ${CURIO_WARNINGS})
+target_compile_definitions(curio_bench_server PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

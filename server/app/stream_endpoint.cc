@@ -4,8 +4,10 @@
 
 namespace curio::server {
 
-UpgradeHandler make_stream_endpoint(SessionManager& sessions, StreamHub& hub, std::size_t queue_capacity) {
-  return [&sessions, &hub, queue_capacity](boost::beast::tcp_stream& stream, Request& req) {
+UpgradeHandler make_stream_endpoint(SessionManager& sessions, StreamHub& hub, std::size_t queue_capacity,
+                                    std::size_t max_viewers) {
+  return [&sessions, &hub, queue_capacity, max_viewers](boost::beast::tcp_stream& stream, Request& req) {
+    if (hub.viewers() >= max_viewers) return false;  // over the limit: refused like an unknown stream
     const auto [path, query] = split_target(req.target());
     const std::string prefix = "/api/sessions/", suffix = "/stream";
     if (path.size() <= prefix.size() + suffix.size() || path.rfind(prefix, 0) != 0 ||

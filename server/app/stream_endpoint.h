@@ -8,6 +8,8 @@
 
 namespace curio::server {
 
-UpgradeHandler make_stream_endpoint(SessionManager& sessions, StreamHub& hub, std::size_t queue_capacity = 64);
+// max_viewers bounds the open streams over all sessions; more are refused.
+UpgradeHandler make_stream_endpoint(SessionManager& sessions, StreamHub& hub, std::size_t queue_capacity = 64,
+                                    std::size_t max_viewers = 4096);
 
 }  // namespace curio::server

@@ -1,5 +1,6 @@
 #include "server/stream/stream_hub.h"
 
+#include <chrono>
 #include <vector>
 
 namespace curio::server {
@@ -28,9 +29,14 @@ std::uint64_t StreamHub::publish(std::int64_t session, const std::string& type, 
         if (auto v = weak.lock()) targets.push_back(std::move(v));
   }
   if (targets.empty()) return seq;
-  const Frame frame = std::make_shared<const std::string>("{\"type\":\"" + type + "\",\"session\":" +
-                                                          std::to_string(session) + ",\"seq\":" + std::to_string(seq) +
-                                                          ",\"data\":" + payload_json + "}");
+  // sent_us: the steady clock at publication, so a viewer on the same host (or
+  // a benchmark) can measure delivery latency.
+  const auto sent_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                           std::chrono::steady_clock::now().time_since_epoch())
+                           .count();
+  const Frame frame = std::make_shared<const std::string>(
+      "{\"type\":\"" + type + "\",\"session\":" + std::to_string(session) + ",\"seq\":" + std::to_string(seq) +
+      ",\"sent_us\":" + std::to_string(sent_us) + ",\"data\":" + payload_json + "}");
   for (auto& v : targets) v->deliver(frame);
   return seq;
 }
