@@ -211,6 +211,7 @@ components:
       required: [map_id]
       properties:
         map_id: {type: integer}
+        cell_px: {type: integer, minimum: 4, maximum: 256, default: 16, description: "cell size; the map's words are regrouped once per size"}
         planner: {type: string, enum: [random-walk, stochastic-coverage, word-perplexity, topic-perplexity, lawnmower], default: topic-perplexity}
         planner_params: {type: object, additionalProperties: {type: number}, description: "declared ranges: GET /api/planners"}
         K: {type: integer, minimum: 1, maximum: 1024, default: 16}

@@ -83,17 +83,26 @@ void MapService::wait_idle() {
   while (pending_.load() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
-std::shared_ptr<const CellWords> MapService::words(std::int64_t id) {
+std::shared_ptr<const CellWords> MapService::words(std::int64_t id, int cell_px) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const auto it = words_.find(id);
-  return it == words_.end() ? nullptr : it->second;
+  const auto base = words_.find({id, limits_.cell_px});
+  if (base == words_.end()) return nullptr;
+  if (cell_px == 0 || cell_px == limits_.cell_px) return base->second;
+  if (const auto it = words_.find({id, cell_px}); it != words_.end()) return it->second;
+  // The same words, grouped into cells of another size.
+  const CellWords& w = *base->second;
+  std::vector<Word> all(w.num_words());
+  for (std::uint32_t i = 0; i < w.num_words(); ++i) all[i] = {w.vocab()[i], w.x(i), w.y(i)};
+  auto regrouped = std::make_shared<const CellWords>(CellGrid(w.grid().width_px(), w.grid().height_px(), cell_px), all,
+                                                     w.vocab_size());
+  words_[{id, cell_px}] = regrouped;
+  return regrouped;
 }
 
-std::optional<GroundTruth> MapService::ground_truth(std::int64_t id) {
+std::optional<GroundTruth> MapService::ground_truth(std::int64_t id, const CellWords& w) {
   const auto r = store_.get(id);
-  const auto w = words(id);
-  if (!r || !r->has_labels || !w) return std::nullopt;
-  return ground_truth_from_labels(*w, load_label_image(store_.labels_path(id).string(), limits_.image));
+  if (!r || !r->has_labels) return std::nullopt;
+  return ground_truth_from_labels(w, load_label_image(store_.labels_path(id).string(), limits_.image));
 }
 
 cv::Mat MapService::image(std::int64_t id) { return load_map_image(store_.image_path(id).string(), limits_.image).bgr; }
@@ -137,7 +146,8 @@ void MapService::extract(std::int64_t id) {
     summary["vocabulary"] = extracted.layout.size();
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      words_[id] = words;
+      for (auto it = words_.begin(); it != words_.end();) it = it->first.first == id ? words_.erase(it) : std::next(it);
+      words_[{id, limits_.cell_px}] = words;
     }
     record->status = "ready";
     record->progress = 1.0;
@@ -263,7 +273,7 @@ void MapService::register_routes(Router& router) {
                         "the map's words are still being extracted: delete it once its status is ready or failed"};
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      words_.erase(id);
+      for (auto it = words_.begin(); it != words_.end();) it = it->first.first == id ? words_.erase(it) : std::next(it);
     }
     store_.remove(id);
     return Response{http::status::no_content, 11};

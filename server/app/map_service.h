@@ -46,10 +46,11 @@ class MapService {
   // Blocks until no extraction is queued or running (tests and shutdown).
   void wait_idle();
 
-  // The map's words once extracted (shared, read-only), else nullptr.
-  std::shared_ptr<const CellWords> words(std::int64_t id);
-  // The map's ground truth at its words, if it has a label image (else nullopt).
-  std::optional<GroundTruth> ground_truth(std::int64_t id);
+  // The map's words once extracted (shared, read-only), else nullptr; grouped
+  // into cells of cell_px (0: the service's default), regrouped once per size.
+  std::shared_ptr<const CellWords> words(std::int64_t id, int cell_px = 0);
+  // The map's ground truth at these words, if it has a label image (else nullopt).
+  std::optional<GroundTruth> ground_truth(std::int64_t id, const CellWords& words);
   // The uploaded image as 8-bit BGR (for pictures of results).
   cv::Mat image(std::int64_t id);
   ServiceMetrics& metrics() { return metrics_; }
@@ -67,7 +68,7 @@ class MapService {
   ServiceLimits limits_;
   ServiceMetrics metrics_;
   std::mutex mutex_;
-  std::map<std::int64_t, std::shared_ptr<const CellWords>> words_;
+  std::map<std::pair<std::int64_t, int>, std::shared_ptr<const CellWords>> words_;
   std::atomic<int> pending_{0};
   std::vector<std::function<std::string()>> metrics_sources_;
 };

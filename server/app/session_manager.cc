@@ -70,6 +70,7 @@ nlohmann::json info(Session& s) {
           {"state", s.state},
           {"error", s.error},
           {"steps_done", s.steps_done},
+          {"cell_px", s.words->grid().cell_px()},
           {"late_steps", s.late_steps},
           {"params",
            {{"planner", s.params.planner}, {"planner_params", planner}, {"K", s.params.model.num_topics},
@@ -153,7 +154,8 @@ void SessionManager::persist(Session& s) {
 void SessionManager::restore() {
   if (!store_) return;
   for (const SessionRecord& r : store_->list()) {
-    auto words = maps_.words(r.map_id);
+    const auto request_body = nlohmann::json::parse(r.request_json, nullptr, false);
+    auto words = maps_.words(r.map_id, request_body.is_object() ? request_body.value("cell_px", 0) : 0);
     const std::string state = r.state == "running" ? "interrupted" : r.state;
     if (!words) {
       store_->update(r.id, "failed", r.steps_done, "its map is gone or its words could not be extracted");
@@ -293,7 +295,7 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
   // restart finds them intact.
   nlohmann::json summary;
   try {
-    const auto truth = maps_.ground_truth(s->map_id);
+    const auto truth = maps_.ground_truth(s->map_id, *s->words);
     const auto batch = batch_reference_labels(s->words, s->params.model, BatchOptions{}, s->params.seed,
                                               limits_.batch_cache);
     LabelingOptions labelling;
@@ -395,7 +397,9 @@ std::string SessionManager::snapshot_json(std::int64_t id) {
 nlohmann::json SessionManager::create(const nlohmann::json& body) {
   if (!body.is_object()) invalid("the body must be a JSON object with at least 'map_id'");
   const auto map_id = field<std::int64_t>(body, "map_id", 0);
-  auto words = maps_.words(map_id);
+  const int cell_px = field<int>(body, "cell_px", 0);
+  if (cell_px != 0 && (cell_px < 4 || cell_px > 256)) invalid("'cell_px' must be in [4, 256], got " + std::to_string(cell_px));
+  auto words = maps_.words(map_id, cell_px);
   if (!words)
     throw HttpProblem{http::status::conflict, "Map not ready",
                       "map " + std::to_string(map_id) +

@@ -226,6 +226,16 @@ TEST_F(SessionsTest, FinishedSessionsHaveResultsAndAComparison) {
   EXPECT_TRUE(cmp["sessions"][0]["vs_truth"]["words"].contains("mi_bits"));
 }
 
+TEST_F(SessionsTest, CellSizeIsPerSession) {
+  const auto s = create({{"steps", 3}, {"budget", 200}, {"cell_px", 32}, {"autostart", false}});
+  EXPECT_EQ(s["cell_px"], 32);
+  const auto snapshot = nlohmann::json::parse(sessions_->snapshot_json(s["id"]));
+  EXPECT_EQ(snapshot["grid"]["cols"], 4);  // 128 px / 32
+  EXPECT_EQ(maps_->words(map_id_, 32)->num_words(), maps_->words(map_id_)->num_words());
+  EXPECT_EQ(call(http::verb::post, "/api/sessions", nlohmann::json{{"map_id", map_id_}, {"cell_px", 2}}.dump()).result(),
+            http::status::unprocessable_entity);
+}
+
 TEST_F(SessionsTest, SessionRoutesAreDocumented) {
   std::ifstream in(testing::source_dir() + "/api/openapi.yaml");
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
