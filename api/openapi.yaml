@@ -130,7 +130,10 @@ paths:
         after a client's {"type":"resync"}), "step" (data = the step: cell, labels, candidates with
         weights and perplexities, topic weights, path perplexity), "state" (data.state), "dropped"
         (count of frames this viewer missed), "goodbye" (reason) before the server closes.
-        Browsers must be same-origin.
+        After each step (and after a hello) comes a binary frame with the online label grid:
+        "CLG1", u32 session, u32 steps done, u16 cols, u16 rows, then cols*rows u16 labels,
+        row-major, little-endian, 65535 for cells not yet visited. Browsers must be same-origin;
+        with --token, add ?token=.
       responses:
         "101": {description: Switching protocols}
         "404": {$ref: "#/components/responses/Problem"}

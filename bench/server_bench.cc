@@ -106,6 +106,7 @@ int main() {
           beast::error_code ec;
           ws.read(b, ec);
           if (ec) return;
+          if (!ws.got_text()) continue;  // the binary label grids
           const auto now = std::chrono::duration_cast<std::chrono::microseconds>(
                                std::chrono::steady_clock::now().time_since_epoch())
                                .count();

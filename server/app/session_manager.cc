@@ -26,6 +26,7 @@ struct SessionManager::Session {
   std::string state = "created", error;
   std::size_t steps_done = 0;
   std::vector<CellId> path;
+  std::string label_grid;  // the binary frame of the latest step
   bool in_flight = false;
   std::uint64_t late_steps = 0;
   boost::asio::steady_timer timer;
@@ -35,6 +36,37 @@ struct SessionManager::Session {
 namespace {
 
 using Session = SessionManager::Session;
+
+void put16(std::string& out, std::uint32_t v) {
+  out.push_back(static_cast<char>(v & 0xFF));
+  out.push_back(static_cast<char>(v >> 8));
+}
+void put32(std::string& out, std::uint32_t v) {
+  put16(out, v & 0xFFFF);
+  put16(out, v >> 16);
+}
+
+// Majority online label of every visited cell, as the binary grid frame.
+std::string make_label_grid(std::int64_t id, const Exploration& run) {
+  const CellGrid& g = run.model().words().grid();
+  std::string out = "CLG1";
+  put32(out, static_cast<std::uint32_t>(id));
+  put32(out, static_cast<std::uint32_t>(run.records().size()));
+  put16(out, static_cast<std::uint32_t>(g.cols()));
+  put16(out, static_cast<std::uint32_t>(g.rows()));
+  const int K = run.model().num_topics();
+  std::vector<std::uint32_t> hist(K);
+  for (CellId c = 0; c < g.num_cells(); ++c) {
+    std::uint32_t label = 0xFFFF;
+    if (run.model().is_added(c) && run.model().words().count(c) > 0) {
+      std::fill(hist.begin(), hist.end(), 0);
+      for (TopicLabel z : run.model().labels_of(c)) ++hist[z];
+      label = static_cast<std::uint32_t>(std::max_element(hist.begin(), hist.end()) - hist.begin());
+    }
+    put16(out, label);
+  }
+  return out;
+}
 
 [[noreturn]] void invalid(const std::string& detail) {
   throw HttpProblem{http::status::unprocessable_entity, "Invalid session parameters", detail};
@@ -242,10 +274,17 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     failure = e.what();
   }
   const bool finished = s->run->finished();
-  if (!frame.is_null()) ++steps_total_;
+  std::string grid;
+  if (!frame.is_null()) {
+    ++steps_total_;
+    grid = make_label_grid(s->id, *s->run);
+  }
   // Publish before the next step can be scheduled, so frames leave in step order.
   if (!frame.is_null() && observer_) observer_(s->id, frame);
-  if (!frame.is_null() && hub_) hub_->publish(s->id, "step", frame.dump());
+  if (!frame.is_null() && hub_) {
+    hub_->publish(s->id, "step", frame.dump());
+    hub_->publish_binary(s->id, grid);
+  }
   {
     std::lock_guard<std::mutex> lock(s->mutex);
     s->in_flight = false;
@@ -253,6 +292,7 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     if (!frame.is_null()) {
       s->last_step = frame;
       s->path.push_back(s->run->records().back().cell);
+      s->label_grid = std::move(grid);
     }
     if (!failure.empty()) {
       s->state = "failed";
@@ -374,6 +414,18 @@ std::string SessionManager::metrics_text() {
            "curio_dropped_frames_total " + std::to_string(hub_->dropped()) + "\n";
   }
   return out;
+}
+
+std::string SessionManager::label_grid(std::int64_t id) {
+  std::shared_ptr<Session> s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = sessions_.find(id);
+    if (it == sessions_.end()) return "";
+    s = it->second;
+  }
+  std::lock_guard<std::mutex> lock(s->mutex);
+  return s->label_grid;
 }
 
 std::string SessionManager::snapshot_json(std::int64_t id) {

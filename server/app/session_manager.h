@@ -58,6 +58,10 @@ class SessionManager {
   void set_stream_hub(StreamHub* hub) { hub_ = hub; }
   // Prometheus lines: sessions by state, steps, late steps, viewers, dropped frames.
   std::string metrics_text();
+  // The online label grid as a binary frame: "CLG1", u32 session, u32 steps
+  // done, u16 cols, u16 rows, then cols·rows u16 labels (row-major, little
+  // endian; 65535 = not visited). "" if unknown.
+  std::string label_grid(std::int64_t id);
   // The session as JSON with its path so far, for a viewer's hello; "" if unknown.
   std::string snapshot_json(std::int64_t id);
 

@@ -29,9 +29,9 @@ UpgradeHandler make_stream_endpoint(SessionManager& sessions, StreamHub& hub, st
       const std::string host(req[http::field::host]);
       if (origin != "http://" + host && origin != "https://" + host) return false;
     }
-    auto viewer = std::make_shared<WebsocketViewer>(std::move(stream), hub, id,
-                                                    [&sessions, id] { return sessions.snapshot_json(id); },
-                                                    queue_capacity);
+    auto viewer = std::make_shared<WebsocketViewer>(
+        std::move(stream), hub, id, [&sessions, id] { return sessions.snapshot_json(id); },
+        [&sessions, id] { return sessions.label_grid(id); }, queue_capacity);
     viewer->start(std::move(req));
     return true;
   };

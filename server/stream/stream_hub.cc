@@ -41,6 +41,19 @@ std::uint64_t StreamHub::publish(std::int64_t session, const std::string& type, 
   return seq;
 }
 
+void StreamHub::publish_binary(std::int64_t session, std::string bytes) {
+  std::vector<std::shared_ptr<Viewer>> targets;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const auto it = viewers_.find(session); it != viewers_.end())
+      for (auto& [raw, weak] : it->second)
+        if (auto v = weak.lock()) targets.push_back(std::move(v));
+  }
+  if (targets.empty()) return;
+  const Frame frame = std::make_shared<const std::string>(std::move(bytes));
+  for (auto& v : targets) v->deliver(frame);
+}
+
 void StreamHub::close_session(std::int64_t session, const std::string& reason) {
   std::vector<std::shared_ptr<Viewer>> targets;
   {

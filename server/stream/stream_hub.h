@@ -15,7 +15,10 @@
 
 namespace curio::server {
 
+// A frame is a JSON text message (it starts with '{') or a binary label grid
+// (it starts with the magic "CLG1"); viewers send each as what it is.
 using Frame = std::shared_ptr<const std::string>;
+inline bool is_text_frame(const std::string& f) { return !f.empty() && f.front() == '{'; }
 
 class Viewer {
  public:
@@ -32,6 +35,8 @@ class StreamHub {
   void unsubscribe(std::int64_t session, const Viewer* viewer);
   // Wraps the payload with its sequence number and sends it to every viewer.
   std::uint64_t publish(std::int64_t session, const std::string& type, const std::string& payload_json);
+  // Sends a binary frame as it is (no envelope, no sequence number).
+  void publish_binary(std::int64_t session, std::string bytes);
   void close_session(std::int64_t session, const std::string& reason);
   void close_all(const std::string& reason);
   std::size_t viewers() const;

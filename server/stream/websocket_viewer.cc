@@ -12,8 +12,9 @@ namespace websocket = beast::websocket;
 namespace net = boost::asio;
 
 WebsocketViewer::WebsocketViewer(beast::tcp_stream&& stream, StreamHub& hub, std::int64_t session, Snapshot snapshot,
-                                 std::size_t queue_capacity)
-    : ws_(std::move(stream)), hub_(hub), session_(session), snapshot_(std::move(snapshot)), queue_(queue_capacity) {}
+                                 Snapshot grid, std::size_t queue_capacity)
+    : ws_(std::move(stream)), hub_(hub), session_(session), snapshot_(std::move(snapshot)), grid_(std::move(grid)),
+      queue_(queue_capacity) {}
 
 WebsocketViewer::~WebsocketViewer() { hub_.unsubscribe(session_, this); }
 
@@ -35,6 +36,8 @@ void WebsocketViewer::send_snapshot() {
   queue_.push(std::make_shared<const std::string>("{\"type\":\"hello\",\"session\":" + std::to_string(session_) +
                                                   ",\"seq\":" + std::to_string(hub_.last_sequence(session_)) +
                                                   ",\"data\":" + snapshot + "}"));
+  if (std::string grid = grid_ ? grid_() : std::string(); !grid.empty())
+    queue_.push(std::make_shared<const std::string>(std::move(grid)));
   write_next();
 }
 
@@ -66,7 +69,7 @@ void WebsocketViewer::write_next() {
     return;
   }
   writing_ = true;
-  ws_.text(true);
+  ws_.text(is_text_frame(**frame));
   ws_.async_write(net::buffer(**frame), [self = shared_from_this(), keep = *frame](beast::error_code ec, std::size_t) {
     self->writing_ = false;
     if (ec) {

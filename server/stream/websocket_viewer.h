@@ -16,8 +16,9 @@ namespace curio::server {
 class WebsocketViewer : public Viewer, public std::enable_shared_from_this<WebsocketViewer> {
  public:
   using Snapshot = std::function<std::string()>;  // the session as JSON, or "" if it is gone
+  // snapshot: the hello's data; grid: the current label grid frame (binary), or "".
   WebsocketViewer(boost::beast::tcp_stream&& stream, StreamHub& hub, std::int64_t session, Snapshot snapshot,
-                  std::size_t queue_capacity = 64);
+                  Snapshot grid, std::size_t queue_capacity = 64);
   ~WebsocketViewer() override;
   void start(Request upgrade);
   void deliver(Frame frame) override;
@@ -32,7 +33,7 @@ class WebsocketViewer : public Viewer, public std::enable_shared_from_this<Webso
   boost::beast::flat_buffer read_buffer_;
   StreamHub& hub_;
   std::int64_t session_;
-  Snapshot snapshot_;
+  Snapshot snapshot_, grid_;
   FrameQueue queue_;
   bool writing_ = false, closing_ = false;
 };

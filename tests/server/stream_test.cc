@@ -84,10 +84,15 @@ class StreamTest : public ::testing::Test {
   struct Client {
     net::io_context io;
     websocket::stream<beast::tcp_stream> ws{io};
+    // Text frames as JSON; binary label grids as {"type":"grid", ...} with their header fields.
     nlohmann::json read() {
       beast::flat_buffer b;
       ws.read(b);
-      return nlohmann::json::parse(beast::buffers_to_string(b.data()));
+      const std::string bytes = beast::buffers_to_string(b.data());
+      if (ws.got_text()) return nlohmann::json::parse(bytes);
+      const auto u16 = [&](std::size_t at) { return static_cast<unsigned char>(bytes[at]) | static_cast<unsigned char>(bytes[at + 1]) << 8; };
+      return {{"type", "grid"}, {"magic", bytes.substr(0, 4)}, {"steps", u16(8) | u16(10) << 16}, {"cols", u16(12)},
+              {"rows", u16(14)}, {"size", bytes.size()}, {"first_label", u16(16)}};
     }
   };
   std::unique_ptr<Client> connect(int session, const std::string& origin = "") {
@@ -134,6 +139,14 @@ TEST_F(StreamTest, TwoViewersSeeIdenticalStepSequences) {
     return steps;
   };
   const auto sa = collect(*a), sb = collect(*b);
+  // After each step came its binary label grid: 16-byte header, one u16 per cell.
+  a->ws.write(net::buffer(std::string(R"({"type":"resync"})")));
+  EXPECT_EQ(a->read()["type"], "hello");
+  const auto grid = a->read();
+  EXPECT_EQ(grid["type"], "grid");
+  EXPECT_EQ(grid["magic"], "CLG1");
+  EXPECT_EQ(grid["steps"], 6);
+  EXPECT_EQ(grid["size"], 16 + 6 * 6 * 2);
   ASSERT_EQ(sa.size(), 6u);
   ASSERT_EQ(sa.size(), sb.size());
   for (std::size_t i = 0; i < sa.size(); ++i) {
@@ -143,7 +156,7 @@ TEST_F(StreamTest, TwoViewersSeeIdenticalStepSequences) {
       EXPECT_GT(sa[i]["seq"].get<int>(), sa[i - 1]["seq"].get<int>());
     }
   }
-  // A resync request returns a fresh snapshot with the whole path.
+  // A resync request returns a fresh snapshot with the whole path (then its grid).
   a->ws.write(net::buffer(std::string(R"({"type":"resync"})")));
   const auto snapshot = a->read();
   EXPECT_EQ(snapshot["type"], "hello");
