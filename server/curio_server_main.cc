@@ -65,6 +65,16 @@ int main(int argc, char** argv) {
   app.add_option("--workers", workers, "threads for word extraction and sampling")->check(CLI::Range(1u, 256u))->capture_default_str();
   app.add_option("--max-upload-mib", upload_mib, "largest upload accepted")->check(CLI::Range(1, 4096))->capture_default_str();
   app.add_option("--max-connections", http_limits.max_connections, "open connections at most")->capture_default_str();
+  std::uint64_t max_image_mp = limits.image.max_pixels / 1'000'000;
+  std::size_t header_kib = http_limits.max_header_bytes / 1024, max_viewers = 4096, queue_frames = 64;
+  int idle_s = static_cast<int>(http_limits.idle_timeout.count());
+  curio::server::SessionLimits session_limits;
+  app.add_option("--max-image-mp", max_image_mp, "largest map accepted, in megapixels")->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--max-header-kib", header_kib, "largest request header")->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_option("--idle-timeout-s", idle_s, "close connections idle this long")->check(CLI::Range(1, 3600))->capture_default_str();
+  app.add_option("--max-sessions", session_limits.max_sessions, "sessions held at once")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--max-viewers", max_viewers, "open stream viewers at once")->check(CLI::Range(1, 1000000))->capture_default_str();
+  app.add_option("--viewer-queue", queue_frames, "frames queued per viewer before the oldest are dropped")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--token", http_limits.access_token,
                  "require this access token for every change and every stream (default: none; "
                  "also read from $CURIO_TOKEN)")
@@ -73,6 +83,9 @@ int main(int argc, char** argv) {
   app.add_option("--demo-data", demo_data, "where scripts/fetch-data.sh put the imagery")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   limits.max_upload_bytes = upload_mib << 20;
+  limits.image.max_pixels = max_image_mp * 1'000'000;
+  http_limits.max_header_bytes = header_kib * 1024;
+  http_limits.idle_timeout = std::chrono::seconds(idle_s);
   limits.openapi_path = CURIO_SOURCE_DIR "/api/openapi.yaml";
 
   try {
@@ -85,7 +98,6 @@ int main(int argc, char** argv) {
     curio::server::Router router;
     maps.register_routes(router);
     curio::server::SessionStore session_store(data_dir);
-    curio::server::SessionLimits session_limits;
     session_limits.results_dir = data_dir + "/sessions";
     session_limits.batch_cache = data_dir + "/cache";
     curio::server::SessionManager sessions(io, pool, maps, session_limits, &session_store);
@@ -109,7 +121,7 @@ int main(int argc, char** argv) {
                                        if (status >= 400) ++metrics.errors;
                                        metrics.latency_micros_total += static_cast<std::uint64_t>(seconds * 1e6);
                                      },
-                                     curio::server::make_stream_endpoint(sessions, hub));
+                                     curio::server::make_stream_endpoint(sessions, hub, queue_frames, max_viewers));
     server.start();
     std::printf("curio-server listening on http://%s:%u (data in %s)\n", bind.c_str(), server.port(), data_dir.c_str());
     std::fflush(stdout);

@@ -163,6 +163,29 @@ TEST_F(StreamTest, TwoViewersSeeIdenticalStepSequences) {
   EXPECT_EQ(snapshot["data"]["path"].size(), 6u);
 }
 
+TEST_F(StreamTest, PauseFreezesTheStream) {
+  const int id = create_paused(100000);
+  auto c = connect(id);
+  EXPECT_EQ(c->read()["type"], "hello");
+  router_.handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume"));
+  for (int steps = 0; steps < 3;)
+    if (c->read()["type"] == "step") ++steps;
+  router_.handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/pause"));
+  // Drain until the "paused" state frame; after it, nothing more may come.
+  for (int i = 0; i < 1000; ++i) {
+    const auto f = c->read();
+    if (f["type"] == "state" && f["data"]["state"] == "paused") break;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // a step in flight may still land
+  auto& socket = beast::get_lowest_layer(c->ws).socket();
+  int after_pause = 0;
+  while (socket.available() > 0)
+    if (c->read()["type"] == "step") ++after_pause;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(socket.available(), 0u) << "frames kept coming while paused";
+  EXPECT_LE(after_pause, 1);  // at most the step that was already running
+}
+
 TEST_F(StreamTest, AViewerThatNeverReadsDoesNotStallTheSession) {
   const int id = create_paused(400);
   auto idle = connect(id);  // never reads
