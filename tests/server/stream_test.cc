@@ -217,6 +217,22 @@ TEST_F(StreamTest, DeletingTheSessionSaysGoodbyeAndCloses) {
   EXPECT_EQ(ec, websocket::error::closed);
 }
 
+TEST_F(StreamTest, ShutdownTellsEveryViewer) {
+  // What curio-server does on SIGTERM/SIGINT: save sessions, then say goodbye.
+  const int a = create_paused(5), b = create_paused(5);
+  auto ca = connect(a), cb = connect(b);
+  EXPECT_EQ(ca->read()["type"], "hello");
+  EXPECT_EQ(cb->read()["type"], "hello");
+  sessions_->shutdown();
+  hub_.close_all("the server is shutting down");
+  for (auto* c : {ca.get(), cb.get()}) {
+    nlohmann::json last = nlohmann::json::object();
+    for (int i = 0; i < 10 && last.value("type", "") != "goodbye"; ++i) last = c->read();
+    EXPECT_EQ(last["type"], "goodbye");
+    EXPECT_EQ(last["reason"], "the server is shutting down");
+  }
+}
+
 TEST_F(StreamTest, ForeignOriginsAndUnknownSessionsAreRefused) {
   const int id = create_paused(5);
   EXPECT_THROW(connect(id, "http://evil.example"), beast::system_error);
