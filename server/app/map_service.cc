@@ -28,16 +28,7 @@ nlohmann::json to_json(const MapRecord& r) {
   return j;
 }
 
-std::int64_t map_id(const RouteMatch& m) {
-  const std::string& text = m.params.at("id");
-  try {
-    std::size_t used = 0;
-    const long long id = std::stoll(text, &used);
-    if (used == text.size() && id > 0) return id;
-  } catch (const std::exception&) {
-  }
-  throw HttpProblem{http::status::not_found, "Unknown map", "'" + text + "' is not a map id: ids are positive integers"};
-}
+std::int64_t map_id(const RouteMatch& m) { return path_id(m, "map"); }
 
 std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

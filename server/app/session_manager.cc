@@ -82,16 +82,7 @@ T field(const nlohmann::json& body, const char* name, T fallback) {
   }
 }
 
-std::int64_t session_id(const RouteMatch& m) {
-  const std::string& text = m.params.at("id");
-  try {
-    std::size_t used = 0;
-    const long long id = std::stoll(text, &used);
-    if (used == text.size() && id > 0) return id;
-  } catch (const std::exception&) {
-  }
-  throw HttpProblem{http::status::not_found, "Unknown session", "'" + text + "' is not a session id"};
-}
+std::int64_t session_id(const RouteMatch& m) { return path_id(m, "session"); }
 
 nlohmann::json info(Session& s) {
   std::lock_guard<std::mutex> lock(s.mutex);
@@ -561,7 +552,7 @@ void SessionManager::register_routes(Router& router) {
     return r;
   });
   router.add(http::verb::get, "/api/maps/{id}/comparison", [this](const Request&, const RouteMatch& m) {
-    const std::int64_t map = session_id(m);
+    const std::int64_t map = path_id(m, "map");
     std::vector<std::shared_ptr<Session>> all;
     {
       std::lock_guard<std::mutex> lock(mutex_);

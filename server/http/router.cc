@@ -61,6 +61,18 @@ std::pair<std::string, std::map<std::string, std::string>> split_target(std::str
   return {url_decode(target.substr(0, q)), query};
 }
 
+std::int64_t path_id(const RouteMatch& match, const std::string& what) {
+  const std::string& text = match.params.at("id");
+  try {
+    std::size_t used = 0;
+    const long long id = std::stoll(text, &used);
+    if (used == text.size() && id > 0) return id;
+  } catch (const std::exception&) {
+  }
+  throw HttpProblem{http::status::not_found, "Unknown " + what,
+                    "'" + text + "' is not a " + what + " id: ids are positive integers"};
+}
+
 void Router::add(http::verb method, const std::string& pattern, Handler handler, std::size_t max_body) {
   routes_.push_back({method, split_path(pattern), std::move(handler), max_body});
 }

@@ -42,6 +42,10 @@ class Router {
   std::vector<Route> routes_;
 };
 
+// The positive integer in the route's {id} segment; throws a 404 HttpProblem
+// naming `what` ("map", "session") otherwise.
+std::int64_t path_id(const RouteMatch& match, const std::string& what);
+
 // Splits "/a/b?x=1" into its path and decoded query; percent-decoding included.
 std::string url_decode(std::string_view text);
 std::pair<std::string, std::map<std::string, std::string>> split_target(std::string_view target);
