@@ -36,7 +36,6 @@ class TopicModel {
   int num_topics() const { return params_.num_topics; }
   std::size_t vocab_size() const { return words_->vocab_size(); }
   const CellWords& words() const { return *words_; }
-  const std::shared_ptr<const CellWords>& shared_words() const { return words_; }
   const Neighbourhood& neighbourhood() const { return neighbourhood_; }
 
   bool is_added(CellId c) const { return added_[c] != 0; }

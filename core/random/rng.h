@@ -56,9 +56,6 @@ class Rng {
 
   bool bernoulli(double p) { return uniform() < p; }
 
-  // A generator for an independent sub-stream, e.g. one per restart or per planner.
-  Rng split() { return Rng((*this)() ^ 0x9e3779b97f4a7c15ULL); }
-
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) {

@@ -43,9 +43,6 @@ class CellWords {
   std::int32_t x(std::uint32_t word) const { return x_[word]; }
   std::int32_t y(std::uint32_t word) const { return y_[word]; }
 
-  // Bytes held per word (vocab id and position), for memory reports.
-  static constexpr std::size_t bytes_per_word() { return sizeof(VocabId) + 2 * sizeof(std::int32_t); }
-
  private:
   CellGrid grid_;
   std::size_t vocab_size_ = 0;
