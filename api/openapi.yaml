@@ -116,6 +116,15 @@ paths:
       responses:
         "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
         "404": {$ref: "#/components/responses/Problem"}
+    patch:
+      summary: Change the step period of a session (the speed control), running or not; kept across restarts
+      requestBody:
+        required: true
+        content: {application/json: {schema: {type: object, required: [period_ms], properties: {period_ms: {type: integer, minimum: 1, maximum: 600000}}}}}
+      responses:
+        "200": {description: Changed, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
+        "422": {$ref: "#/components/responses/Problem"}
     delete:
       summary: Stop and forget a session
       responses:
@@ -126,10 +135,14 @@ paths:
     get:
       summary: >
         WebSocket upgrade: the session's stream. Messages are JSON text frames
-        {type, session, seq, data}: "hello" (data = the session with its path; sent first and
-        after a client's {"type":"resync"}), "step" (data = the step: cell, labels, candidates with
-        weights and perplexities, topic weights, path perplexity), "state" (data.state), "dropped"
-        (count of frames this viewer missed), "goodbye" (reason) before the server closes.
+        {type, session, seq, sent_us, data}: "hello" (data = the session with its path, grid,
+        history (per step: cell, path_word_perplexity, online_vs_truth), seen_perplexity
+        ([col, row, p] of every cell the planner scored) and topic_colours; sent first and after a
+        client's {"type":"resync"}), "step" (data = the step: cell, labels, candidates with weights
+        and perplexities, topic weights, path perplexity, online_vs_truth (MI/NMI of the visited
+        cells' online labels against the truth, null without labels), topic_colours (K "#rrggbb",
+        aligned to the truth's classes)), "state" (data.state), "results" (data = summary.json),
+        "dropped" (count of frames this viewer missed), "goodbye" (reason) before the server closes.
         After each step (and after a hello) comes a binary frame with the online label grid:
         "CLG1", u32 session, u32 steps done, u16 cols, u16 rows, then cols*rows u16 labels,
         row-major, little-endian, 65535 for cells not yet visited. Browsers must be same-origin;
@@ -137,15 +150,30 @@ paths:
       responses:
         "101": {description: Switching protocols}
         "404": {$ref: "#/components/responses/Problem"}
+  /api/sessions/{id}/cells/{col}/{row}:
+    parameters:
+      - {$ref: "#/components/parameters/SessionId"}
+      - {name: col, in: path, required: true, schema: {type: integer, minimum: 0}}
+      - {name: row, in: path, required: true, schema: {type: integer, minimum: 0}}
+    get:
+      summary: >
+        One cell as the session sees it now: its word count, visits, topic counts of its words
+        (null until visited; as of the latest step), and the perplexity the planner last gave it as a
+        candidate (null if never a candidate)
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Cell"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
   /api/sessions/{id}/results/{file}:
     parameters:
       - {$ref: "#/components/parameters/SessionId"}
-      - {name: file, in: path, required: true, schema: {type: string, enum: [summary.json, path.csv, labelling.png, path.png, model.curio]}}
+      - {name: file, in: path, required: true, schema: {type: string, enum: [summary.json, path.csv, labelling.png, path.png, truth.png, model.curio]}}
     get:
       summary: >
         A finished session's results: summary.json (path, MI and NMI against the map's labels and the
-        batch labelling, per word and per cell, a random-label baseline), path.csv, labelling.png (Z_p
-        with a legend), path.png (the path over the map), model.curio (docs/model-format.md)
+        batch labelling, per word and per cell, a random-label baseline; over_steps: the same figures
+        for the model as it was at eight checkpoints along the path; topic_colours), path.csv,
+        labelling.png (Z_p with a legend), truth.png (the ground truth in the same style and colours,
+        when the map has labels), path.png (the path over the map), model.curio (docs/model-format.md)
       responses:
         "200": {description: The file, as a download}
         "404": {$ref: "#/components/responses/Problem"}
@@ -229,6 +257,15 @@ components:
         seed: {type: integer, minimum: 0, default: 1}
         start: {type: array, items: {type: integer}, minItems: 2, maxItems: 2, description: "[col, row]; drawn from the seed if absent"}
         autostart: {type: boolean, default: true}
+    Cell:
+      type: object
+      properties:
+        cell: {type: array, items: {type: integer}}
+        words: {type: integer}
+        visits: {type: integer}
+        label: {type: integer, nullable: true}
+        topic_counts: {type: array, items: {type: integer}, nullable: true}
+        seen_perplexity: {type: number, nullable: true}
     Session:
       type: object
       properties:
@@ -238,6 +275,7 @@ components:
         error: {type: string}
         steps_done: {type: integer}
         late_steps: {type: integer}
+        has_truth: {type: boolean, description: "the map had labels at the first step: steps carry online_vs_truth"}
         params: {type: object}
         last_step: {type: object, description: "position, the new cell's labels, candidates' weights and perplexities, topic weights, path perplexity"}
         links: {type: object}

@@ -9,6 +9,7 @@ add_library(curio_server_lib
   store/session_store.cc
   app/map_service.cc
   app/session_manager.cc
+  app/live_view.cc
   stream/stream_hub.cc
   stream/websocket_viewer.cc
   app/stream_endpoint.cc)

@@ -66,6 +66,11 @@ Exploration::Exploration(std::shared_ptr<const CellWords> words, const Explorati
   records_.reserve(params_.steps);
 }
 
+void Exploration::set_period(std::chrono::milliseconds period) {
+  if (period.count() < 1 || period.count() > 600'000) throw std::invalid_argument("period must be in [1, 600000] ms");
+  params_.period = period;
+}
+
 const StepRecord& Exploration::step() {
   if (finished()) throw std::logic_error("the exploration has finished its " + std::to_string(params_.steps) + " steps");
   StepRecord r;

@@ -55,6 +55,8 @@ class Exploration {
   // Runs one time step; throws std::logic_error when finished.
   const StepRecord& step();
   void run();
+  // A new step length for wall-clock mode (the speed control); [1, 600000] ms.
+  void set_period(std::chrono::milliseconds period);
 
   const ExplorationParams& params() const { return params_; }
   const std::vector<StepRecord>& records() const { return records_; }

@@ -1,6 +1,7 @@
 #include "core/render/palette.h"
 
 #include <array>
+#include <cstdio>
 
 namespace curio {
 
@@ -21,6 +22,19 @@ Rgb label_colour(int k) {
   const double t = 0.35 + 0.1 * ((round - 1) / 2 % 4);
   const auto mix = [&](std::uint8_t c) { return static_cast<std::uint8_t>(c + (target - c) * t); };
   return {mix(base.r), mix(base.g), mix(base.b)};
+}
+
+int aligned_colour_index(int topic, const std::vector<int>& colour_of_topic) {
+  if (topic < 0) return -1;
+  if (static_cast<std::size_t>(topic) < colour_of_topic.size() && colour_of_topic[topic] >= 0)
+    return colour_of_topic[topic];
+  return static_cast<int>(colour_of_topic.size()) + topic;
+}
+
+std::string hex(Rgb c) {
+  char out[8];
+  std::snprintf(out, sizeof out, "#%02x%02x%02x", c.r, c.g, c.b);
+  return out;
 }
 
 }  // namespace curio

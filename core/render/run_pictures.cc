@@ -14,11 +14,7 @@ namespace {
 cv::Scalar bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
 
 int colour_index(int topic, const std::vector<int>& colour_of_topic) {
-  if (topic < 0) return -1;
-  if (static_cast<std::size_t>(topic) < colour_of_topic.size() && colour_of_topic[topic] >= 0)
-    return colour_of_topic[topic];
-  // Unmatched topics take colours after the matched ones.
-  return static_cast<int>(colour_of_topic.size()) + topic;
+  return aligned_colour_index(topic, colour_of_topic);
 }
 
 cv::Point centre(const CellGrid& g, CellId c) {

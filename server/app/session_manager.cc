@@ -4,7 +4,9 @@
 #include <thread>
 
 #include "core/model/model_file.h"
+#include "core/render/palette.h"
 #include "core/render/run_pictures.h"
+#include "server/app/live_view.h"
 #include "server/app/map_service.h"
 
 #include <fstream>
@@ -14,15 +16,21 @@ namespace curio::server {
 
 struct SessionManager::Session {
   Session(boost::asio::io_context& io, std::int64_t id_, std::int64_t map, ExplorationParams p,
-          std::shared_ptr<const CellWords> w)
-      : id(id_), map_id(map), params(p), words(std::move(w)), run(std::make_unique<Exploration>(words, p)), timer(io) {}
+          std::shared_ptr<const CellWords> w, nlohmann::json request_)
+      : id(id_), map_id(map), params(p), words(std::move(w)),
+        run(std::make_unique<Exploration>(words, p)), request(std::move(request_)), period(p.period), timer(io) {}
   const std::int64_t id, map_id;
   const ExplorationParams params;
   std::shared_ptr<const CellWords> words;
   // Touched only by the one step in flight (in_flight guarantees there is one),
-  // so I/O threads never wait on sampling.
+  // so I/O threads never wait on sampling; so are the truth and checkpoints.
   std::unique_ptr<Exploration> run;
+  std::shared_ptr<const GroundTruth> truth;  // the map's labels at the first step, if any
+  bool truth_loaded = false;
+  std::vector<std::pair<std::size_t, TopicWordModel>> checkpoints;  // for MI over the steps
   std::mutex mutex;  // guards everything below, held only briefly
+  nlohmann::json request;  // the creation body, with the current period
+  std::chrono::milliseconds period;  // the speed control (PATCH)
   std::string state = "created", error;
   std::size_t steps_done = 0;
   std::vector<CellId> path;
@@ -31,41 +39,39 @@ struct SessionManager::Session {
   std::uint64_t late_steps = 0;
   boost::asio::steady_timer timer;
   nlohmann::json last_step;
+  // What a viewer joining late needs to draw the run so far (see LiveView).
+  nlohmann::json history = nlohmann::json::array();  // per step: perplexity, online MI
+  std::unordered_map<CellId, std::vector<std::uint32_t>> cell_topics;
+  std::unordered_map<CellId, double> seen_perplexity;  // latest planner perplexity of each candidate
+  std::vector<std::string> topic_colours;
+  bool has_truth = false;
 };
 
 namespace {
 
 using Session = SessionManager::Session;
 
-void put16(std::string& out, std::uint32_t v) {
-  out.push_back(static_cast<char>(v & 0xFF));
-  out.push_back(static_cast<char>(v >> 8));
-}
-void put32(std::string& out, std::uint32_t v) {
-  put16(out, v & 0xFFFF);
-  put16(out, v >> 16);
+nlohmann::json agreement_json(const std::optional<Agreement>& a) {
+  if (!a) return nullptr;
+  return {{"mi_bits", a->mi_bits}, {"nmi", a->nmi}};
 }
 
-// Majority online label of every visited cell, as the binary grid frame.
-std::string make_label_grid(std::int64_t id, const Exploration& run) {
-  const CellGrid& g = run.model().words().grid();
-  std::string out = "CLG1";
-  put32(out, static_cast<std::uint32_t>(id));
-  put32(out, static_cast<std::uint32_t>(run.records().size()));
-  put16(out, static_cast<std::uint32_t>(g.cols()));
-  put16(out, static_cast<std::uint32_t>(g.rows()));
-  const int K = run.model().num_topics();
-  std::vector<std::uint32_t> hist(K);
-  for (CellId c = 0; c < g.num_cells(); ++c) {
-    std::uint32_t label = 0xFFFF;
-    if (run.model().is_added(c) && run.model().words().count(c) > 0) {
-      std::fill(hist.begin(), hist.end(), 0);
-      for (TopicLabel z : run.model().labels_of(c)) ++hist[z];
-      label = static_cast<std::uint32_t>(std::max_element(hist.begin(), hist.end()) - hist.begin());
-    }
-    put16(out, label);
+// The steps after which the topic-word model is kept for the results' MI over
+// the steps: eight, evenly spread, the last one included.
+bool is_checkpoint(std::size_t done, int steps) {
+  constexpr int kCheckpoints = 8;
+  for (int i = 1; i <= kCheckpoints; ++i)
+    if (done == static_cast<std::size_t>(std::max(1, (steps * i + kCheckpoints / 2) / kCheckpoints))) return true;
+  return false;
+}
+
+std::shared_ptr<const GroundTruth> load_truth(MapService& maps, std::int64_t map_id, const CellWords& words) {
+  try {
+    if (auto t = maps.ground_truth(map_id, words)) return std::make_shared<const GroundTruth>(std::move(*t));
+  } catch (const std::exception&) {
+    // A broken label image must not stop the session; results report it.
   }
-  return out;
+  return nullptr;
 }
 
 [[noreturn]] void invalid(const std::string& detail) {
@@ -99,7 +105,8 @@ nlohmann::json info(Session& s) {
            {{"planner", s.params.planner}, {"planner_params", planner}, {"K", s.params.model.num_topics},
             {"alpha", s.params.model.alpha}, {"beta", s.params.model.beta}, {"delta", s.params.model.delta},
             {"tau", s.params.tau}, {"mode", to_string(s.params.mode)}, {"budget", s.params.budget},
-            {"period_ms", s.params.period.count()}, {"steps", s.params.steps}, {"seed", s.params.seed}}},
+            {"period_ms", s.period.count()}, {"steps", s.params.steps}, {"seed", s.params.seed}}},
+          {"has_truth", s.has_truth},
           {"last_step", s.last_step},
           {"links", {{"self", "/api/sessions/" + std::to_string(s.id)}}}};
 }
@@ -186,11 +193,10 @@ void SessionManager::restore() {
     }
     try {
       const auto request = nlohmann::json::parse(r.request_json);
-      auto s = std::make_shared<Session>(io_, r.id, r.map_id, session_params(request, words->grid()), words);
+      auto s = std::make_shared<Session>(io_, r.id, r.map_id, session_params(request, words->grid()), words, request);
       for (std::int64_t i = 0; i < r.steps_done && !s->run->finished(); ++i) {
-        const StepRecord& step = s->run->step();
-        s->path.push_back(step.cell);
-        s->last_step = step_json(step, words->grid());
+        nlohmann::json frame = step_json(s->run->step(), words->grid());
+        absorb_step(*s, frame);
       }
       s->steps_done = s->run->records().size();
       s->state = state;
@@ -254,13 +260,45 @@ void SessionManager::schedule(const std::shared_ptr<Session>& s, std::chrono::st
   });
 }
 
+void SessionManager::absorb_step(Session& s, nlohmann::json& frame) {
+  // On the thread that took the step (it owns s.run).
+  const StepRecord& record = s.run->records().back();
+  if (!s.truth_loaded) {
+    s.truth = load_truth(maps_, s.map_id, *s.words);
+    s.truth_loaded = true;
+  }
+  LiveView view = make_live_view(s.id, *s.run, s.truth.get());
+  if (is_checkpoint(s.run->records().size(), s.params.steps))
+    s.checkpoints.emplace_back(s.run->records().size(), s.run->model().topic_word_model());
+  frame["online_vs_truth"] = agreement_json(view.online_vs_truth);
+  frame["topic_colours"] = view.topic_colours;
+  std::lock_guard<std::mutex> lock(s.mutex);
+  s.has_truth = s.truth != nullptr;
+  s.last_step = frame;
+  s.path.push_back(record.cell);
+  s.label_grid = std::move(view.label_grid);
+  s.cell_topics = std::move(view.cell_topics);
+  s.topic_colours = std::move(view.topic_colours);
+  for (const auto& c : record.candidates) s.seen_perplexity[c.cell] = c.perplexity;
+  s.history.push_back({{"step", record.step}, {"cell", frame["cell"]},
+                       {"path_word_perplexity", record.path_word_perplexity},
+                       {"online_vs_truth", frame["online_vs_truth"]}});
+}
+
 void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
   // The caller set in_flight, so this thread owns s->run until it clears it.
   nlohmann::json frame;
   std::string failure;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    if (!s->run->finished()) frame = step_json(s->run->step(), s->words->grid());
+    if (s->params.mode == StepMode::kWallClock) {
+      std::lock_guard<std::mutex> lock(s->mutex);
+      s->run->set_period(s->period);
+    }
+    if (!s->run->finished()) {
+      frame = step_json(s->run->step(), s->words->grid());
+      absorb_step(*s, frame);
+    }
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -268,7 +306,8 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
   std::string grid;
   if (!frame.is_null()) {
     ++steps_total_;
-    grid = make_label_grid(s->id, *s->run);
+    std::lock_guard<std::mutex> lock(s->mutex);
+    grid = s->label_grid;
   }
   // Publish before the next step can be scheduled, so frames leave in step order.
   if (!frame.is_null() && observer_) observer_(s->id, frame);
@@ -280,11 +319,6 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
     std::lock_guard<std::mutex> lock(s->mutex);
     s->in_flight = false;
     s->steps_done = s->run->records().size();
-    if (!frame.is_null()) {
-      s->last_step = frame;
-      s->path.push_back(s->run->records().back().cell);
-      s->label_grid = std::move(grid);
-    }
     if (!failure.empty()) {
       s->state = "failed";
       s->error = failure;
@@ -295,14 +329,14 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
       // the period); a step that overran is counted late and the next starts
       // at once — none is skipped.
       const auto elapsed = std::chrono::steady_clock::now() - t0;
-      const bool late = s->params.mode == StepMode::kBudget && elapsed > s->params.period;
+      const bool late = s->params.mode == StepMode::kBudget && elapsed > s->period;
       if (late) {
         ++s->late_steps;
         ++late_total_;
       }
       schedule(s, s->params.mode == StepMode::kWallClock || late
                       ? std::chrono::steady_clock::duration::zero()
-                      : std::chrono::steady_clock::duration(s->params.period) - elapsed);
+                      : std::chrono::steady_clock::duration(s->period) - elapsed);
     }
   }
   persist(*s);
@@ -336,17 +370,28 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
     const RunEvaluation eval = evaluate_run(phi, *s->words, labelling, s->params.seed, truth ? &*truth : nullptr, &batch);
     const auto dir = results_path(s->id, "");
     std::filesystem::create_directories(dir);
-    const auto agreement = [](const std::optional<Agreement>& a) -> nlohmann::json {
-      if (!a) return nullptr;
-      return {{"mi_bits", a->mi_bits}, {"nmi", a->nmi}};
-    };
+    const auto agreement = agreement_json;
     nlohmann::json path = nlohmann::json::array();
     for (CellId c : s->run->path()) path.push_back({s->words->grid().coord(c).col, s->words->grid().coord(c).row});
+    // Z_p of the model as it was at each checkpoint: MI over the steps.
+    nlohmann::json over_steps = nlohmann::json::array();
+    for (const auto& [steps, checkpoint_phi] : s->checkpoints) {
+      const RunEvaluation& e = steps == s->run->records().size()
+                                   ? eval
+                                   : evaluate_run(checkpoint_phi, *s->words, labelling, s->params.seed,
+                                                  truth ? &*truth : nullptr, &batch);
+      over_steps.push_back({{"steps", steps}, {"vs_truth", {{"words", agreement(e.truth_words)}, {"cells", agreement(e.truth_cells)}}},
+                            {"vs_batch", {{"words", agreement(e.batch_words)}, {"cells", agreement(e.batch_cells)}}}});
+    }
+    s->checkpoints.clear();  // their memory is no longer needed
+    nlohmann::json colours = nlohmann::json::array();
+    for (int k = 0; k < phi.num_topics; ++k) colours.push_back(hex(label_colour(aligned_colour_index(k, eval.colour_of_topic))));
     summary = {{"session", s->id}, {"map_id", s->map_id}, {"planner", s->params.planner},
                {"steps", s->run->records().size()}, {"seed", s->params.seed}, {"path", path},
                {"vs_truth", {{"words", agreement(eval.truth_words)}, {"cells", agreement(eval.truth_cells)},
                              {"random_labels_words", agreement(eval.random_truth_words)}}},
-               {"vs_batch", {{"words", agreement(eval.batch_words)}, {"cells", agreement(eval.batch_cells)}}}};
+               {"vs_batch", {{"words", agreement(eval.batch_words)}, {"cells", agreement(eval.batch_cells)}}},
+               {"over_steps", over_steps}, {"topic_colours", colours}};
     write_path_csv((dir / "path.csv").string(), *s->run);
     save_model_file((dir / "model.curio").string(), phi);
     std::vector<std::string> legend;
@@ -355,6 +400,17 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
                 render_labelling(s->words->grid(), eval.map.cell_labels, eval.colour_of_topic,
                                  "Z_p after " + std::to_string(s->run->records().size()) + " steps of " + s->params.planner,
                                  legend));
+    if (truth) {
+      // The ground truth in the same style and colours, to set beside Z_p.
+      std::vector<int> identity(truth->num_classes);
+      std::vector<std::string> classes;
+      for (int c = 0; c < truth->num_classes; ++c) {
+        identity[c] = c;
+        classes.push_back("class " + std::to_string(c) + " (value " + std::to_string(truth->class_values[c]) + ")");
+      }
+      cv::imwrite((dir / "truth.png").string(),
+                  render_labelling(s->words->grid(), truth->cell_class, identity, "ground truth", classes));
+    }
     cv::imwrite((dir / "path.png").string(), render_path(maps_.image(s->map_id), *s->run, eval.colour_of_topic));
     // Last, atomically: its presence says the results are complete.
     std::ofstream((dir / "summary.json.tmp")) << summary.dump(2) << '\n';
@@ -434,7 +490,55 @@ std::string SessionManager::snapshot_json(std::int64_t id) {
   j["path"] = std::move(path);
   j["grid"] = {{"cols", s->words->grid().cols()}, {"rows", s->words->grid().rows()},
                {"cell_px", s->words->grid().cell_px()}};
+  j["history"] = s->history;
+  nlohmann::json seen = nlohmann::json::array();
+  for (const auto& [cell, p] : s->seen_perplexity) {
+    const CellCoord at = s->words->grid().coord(cell);
+    seen.push_back({at.col, at.row, p});
+  }
+  j["seen_perplexity"] = std::move(seen);
+  j["topic_colours"] = s->topic_colours;
   return j.dump();
+}
+
+void SessionManager::set_period(const std::shared_ptr<Session>& s, const nlohmann::json& body) {
+  if (!body.is_object() || !body.contains("period_ms") || body.size() != 1)
+    invalid("send {\"period_ms\": n}: the step period is the only setting a session can change");
+  const int period = field<int>(body, "period_ms", 0);
+  if (period < 1 || period > 600'000) invalid("'period_ms' must be in [1, 600000], got " + std::to_string(period));
+  std::string request;
+  {
+    std::lock_guard<std::mutex> lock(s->mutex);
+    s->period = std::chrono::milliseconds(period);
+    s->request["period_ms"] = period;
+    request = s->request.dump();
+    // A running session waiting out the old period starts its next step on the new one.
+    if (s->state == "running" && !s->in_flight && s->params.mode == StepMode::kBudget) schedule(s, s->period);
+  }
+  if (store_) store_->update_request(s->id, request);
+}
+
+nlohmann::json SessionManager::cell_json(Session& s, int col, int row) {
+  const CellGrid& g = s.words->grid();
+  if (!g.contains({col, row}))
+    throw HttpProblem{http::status::not_found, "No such cell",
+                      "(" + std::to_string(col) + ", " + std::to_string(row) + ") is outside the " +
+                          std::to_string(g.cols()) + "x" + std::to_string(g.rows()) + " cell grid"};
+  const CellId c = g.id({col, row});
+  nlohmann::json j = {{"cell", {col, row}}, {"words", s.words->count(c)}};
+  std::lock_guard<std::mutex> lock(s.mutex);
+  j["visits"] = std::count(s.path.begin(), s.path.end(), c);
+  const auto seen = s.seen_perplexity.find(c);
+  j["seen_perplexity"] = seen == s.seen_perplexity.end() ? nlohmann::json(nullptr) : nlohmann::json(seen->second);
+  const auto topics = s.cell_topics.find(c);
+  if (topics == s.cell_topics.end()) {
+    j["topic_counts"] = nullptr;
+    j["label"] = nullptr;
+  } else {
+    j["topic_counts"] = topics->second;
+    j["label"] = std::max_element(topics->second.begin(), topics->second.end()) - topics->second.begin();
+  }
+  return j;
 }
 
 nlohmann::json SessionManager::create(const nlohmann::json& body) {
@@ -458,7 +562,7 @@ nlohmann::json SessionManager::create(const nlohmann::json& body) {
                         "the server holds " + std::to_string(limits_.max_sessions) +
                             " sessions, its limit: delete finished ones first"};
     const std::int64_t id = store_ ? store_->insert(map_id, body.dump(), "created") : next_id_++;
-    s = std::make_shared<Session>(io_, id, map_id, p, words);
+    s = std::make_shared<Session>(io_, id, map_id, p, words, body);
     sessions_[s->id] = s;
   }
   if (field<bool>(body, "autostart", true)) {
@@ -491,6 +595,27 @@ void SessionManager::register_routes(Router& router) {
   });
   router.add(http::verb::get, "/api/sessions/{id}", [this](const Request&, const RouteMatch& m) {
     return json_response(http::status::ok, info(*find(session_id(m))));
+  });
+  router.add(http::verb::patch, "/api/sessions/{id}", [this](const Request& req, const RouteMatch& m) {
+    const auto s = find(session_id(m));
+    const auto body = nlohmann::json::parse(req.body(), nullptr, false);
+    if (body.is_discarded()) invalid("the body is not valid JSON: send {\"period_ms\": n}");
+    set_period(s, body);
+    return json_response(http::status::ok, info(*s));
+  });
+  router.add(http::verb::get, "/api/sessions/{id}/cells/{col}/{row}", [this](const Request&, const RouteMatch& m) {
+    const auto s = find(session_id(m));
+    const auto number = [&](const std::string& name) {
+      const std::string& text = m.params.at(name);
+      try {
+        std::size_t used = 0;
+        const int v = std::stoi(text, &used);
+        if (used == text.size()) return v;
+      } catch (const std::exception&) {
+      }
+      throw HttpProblem{http::status::not_found, "No such cell", "'" + text + "' is not a cell " + name + ": use an integer"};
+    };
+    return json_response(http::status::ok, cell_json(*s, number("col"), number("row")));
   });
   router.add(http::verb::post, "/api/sessions/{id}/{action}", [this](const Request&, const RouteMatch& m) {
     const auto s = find(session_id(m));
@@ -535,11 +660,12 @@ void SessionManager::register_routes(Router& router) {
                                                               {"path.csv", "text/csv"},
                                                               {"labelling.png", "image/png"},
                                                               {"path.png", "image/png"},
+                                                              {"truth.png", "image/png"},
                                                               {"model.curio", "application/octet-stream"}};
     const auto type = kTypes.find(file);
     if (type == kTypes.end())
       throw HttpProblem{http::status::not_found, "Unknown result",
-                        "'" + file + "' is not a result: use summary.json, path.csv, labelling.png, path.png or model.curio"};
+                        "'" + file + "' is not a result: use summary.json, path.csv, labelling.png, path.png, truth.png or model.curio"};
     std::ifstream in(results_path(s->id, file), std::ios::binary);
     if (!in)
       throw HttpProblem{http::status::conflict, "Results not ready",

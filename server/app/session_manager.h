@@ -72,6 +72,11 @@ class SessionManager {
   std::shared_ptr<Session> find(std::int64_t id);
   void schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay);
   void run_step(const std::shared_ptr<Session>& s, bool single);
+  // Keeps what viewers need of the step just taken (LiveView, history) and adds
+  // its online agreement and colours to the step's frame.
+  void absorb_step(Session& s, nlohmann::json& frame);
+  void set_period(const std::shared_ptr<Session>& s, const nlohmann::json& body);
+  nlohmann::json cell_json(Session& s, int col, int row);
   void compute_results(const std::shared_ptr<Session>& s);
   std::filesystem::path results_path(std::int64_t id, const std::string& file) const;
 

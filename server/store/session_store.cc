@@ -55,6 +55,14 @@ void SessionStore::update(std::int64_t id, const std::string& state, std::int64_
   check(db_, sqlite3_step(st.s));
 }
 
+void SessionStore::update_request(std::int64_t id, const std::string& request_json) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Stmt st(db_, "UPDATE sessions SET request = ? WHERE id = ?");
+  sqlite3_bind_text(st.s, 1, request_json.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int64(st.s, 2, id);
+  check(db_, sqlite3_step(st.s));
+}
+
 void SessionStore::remove(std::int64_t id) {
   std::lock_guard<std::mutex> lock(mutex_);
   Stmt st(db_, "DELETE FROM sessions WHERE id = ?");

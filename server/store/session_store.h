@@ -30,6 +30,8 @@ class SessionStore {
 
   std::int64_t insert(std::int64_t map_id, const std::string& request_json, const std::string& state);
   void update(std::int64_t id, const std::string& state, std::int64_t steps_done, const std::string& error);
+  // Replaces the stored request (a changed step period), so a restart keeps it.
+  void update_request(std::int64_t id, const std::string& request_json);
   void remove(std::int64_t id);
   std::vector<SessionRecord> list() const;
 

@@ -215,6 +215,14 @@ TEST_F(SessionsTest, FinishedSessionsHaveResultsAndAComparison) {
   EXPECT_TRUE(s["vs_batch"]["words"].contains("nmi"));
   EXPECT_EQ(call(http::verb::get, base + "labelling.png").body().substr(1, 3), "PNG");
   EXPECT_EQ(call(http::verb::get, base + "path.png").body().substr(1, 3), "PNG");
+  EXPECT_EQ(call(http::verb::get, base + "truth.png").body().substr(1, 3), "PNG");
+  // MI over the steps, at evenly spread checkpoints ending at the last step.
+  ASSERT_FALSE(s["over_steps"].empty());
+  EXPECT_EQ(s["over_steps"].back()["steps"], 10);
+  EXPECT_EQ(s["over_steps"].back()["vs_truth"]["words"], s["vs_truth"]["words"]);  // the final model
+  for (std::size_t i = 1; i < s["over_steps"].size(); ++i)
+    EXPECT_LT(s["over_steps"][i - 1]["steps"].get<int>(), s["over_steps"][i]["steps"].get<int>());
+  EXPECT_EQ(s["topic_colours"].size(), 3u);
   EXPECT_EQ(call(http::verb::get, base + "model.curio").body().rfind("curio-topic-model", 0), 0u);
   EXPECT_NE(call(http::verb::get, base + "path.csv").body().find("step,col,row"), std::string::npos);
   EXPECT_EQ(call(http::verb::get, base + "secrets.txt").result(), http::status::not_found);
@@ -236,12 +244,83 @@ TEST_F(SessionsTest, CellSizeIsPerSession) {
             http::status::unprocessable_entity);
 }
 
+TEST_F(SessionsTest, StepFramesCarryOnlineAgreementAndAlignedColours) {
+  const int id = create({{"steps", 6}, {"budget", 2000}, {"period_ms", 1}, {"K", 4}})["id"];
+  wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
+  const auto f = frames(id);
+  ASSERT_EQ(f.size(), 6u);
+  for (const auto& frame : f) {
+    ASSERT_TRUE(frame["online_vs_truth"].is_object()) << frame.dump();  // the map has labels
+    EXPECT_GE(frame["online_vs_truth"]["mi_bits"].get<double>(), 0.0);
+    ASSERT_EQ(frame["topic_colours"].size(), 4u);
+    EXPECT_EQ(frame["topic_colours"][0].get<std::string>().size(), 7u);  // "#rrggbb"
+  }
+  // A viewer joining now gets the whole history, the colours and what the planner saw.
+  const auto snapshot = nlohmann::json::parse(sessions_->snapshot_json(id));
+  ASSERT_EQ(snapshot["history"].size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(snapshot["history"][i]["step"], i);
+    EXPECT_EQ(snapshot["history"][i]["cell"], f[i]["cell"]);
+    EXPECT_EQ(snapshot["history"][i]["path_word_perplexity"], f[i]["path_word_perplexity"]);
+  }
+  EXPECT_EQ(snapshot["topic_colours"], f.back()["topic_colours"]);
+  EXPECT_FALSE(snapshot["seen_perplexity"].empty());
+  EXPECT_TRUE(snapshot["has_truth"].get<bool>());
+}
+
+TEST_F(SessionsTest, CellQueriesGiveTopicCountsOfVisitedCells) {
+  const int id = create({{"steps", 4}, {"budget", 1000}, {"period_ms", 1}, {"K", 5}, {"start", {2, 3}}})["id"];
+  wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
+  const std::string base = "/api/sessions/" + std::to_string(id) + "/cells/";
+  const auto visited = body_json(call(http::verb::get, base + "2/3"));
+  ASSERT_TRUE(visited["topic_counts"].is_array()) << visited.dump();
+  EXPECT_EQ(visited["topic_counts"].size(), 5u);
+  int total = 0;
+  for (const auto& n : visited["topic_counts"]) total += n.get<int>();
+  EXPECT_EQ(total, visited["words"].get<int>());  // every word of the cell has a label
+  EXPECT_GE(visited["visits"].get<int>(), 1);
+  const auto path = nlohmann::json::parse(sessions_->snapshot_json(id))["path"];
+  int unvisited_col = -1, unvisited_row = -1;
+  for (int c = 0; c < 8 && unvisited_col < 0; ++c)
+    for (int r = 0; r < 8 && unvisited_col < 0; ++r)
+      if (std::find(path.begin(), path.end(), nlohmann::json{c, r}) == path.end()) unvisited_col = c, unvisited_row = r;
+  const auto other =
+      body_json(call(http::verb::get, base + std::to_string(unvisited_col) + "/" + std::to_string(unvisited_row)));
+  EXPECT_TRUE(other["topic_counts"].is_null());
+  EXPECT_EQ(other["visits"], 0);
+  EXPECT_EQ(call(http::verb::get, base + "99/0").result(), http::status::not_found);
+  EXPECT_EQ(call(http::verb::get, base + "x/0").result(), http::status::not_found);
+}
+
+TEST_F(SessionsTest, PeriodChangesWhileRunningAndSurvivesARestart) {
+  const int id = create({{"steps", 100000}, {"budget", 200}, {"period_ms", 60000}})["id"];
+  wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 1; });
+  const std::string self = "/api/sessions/" + std::to_string(id);
+  // One step a minute until the period changes; then they come at once.
+  const Response r = call(http::verb::patch, self, R"({"period_ms": 2})");
+  ASSERT_EQ(r.result(), http::status::ok) << r.body();
+  EXPECT_EQ(body_json(r)["params"]["period_ms"], 2);
+  wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 5; });
+  for (const char* bad : {R"({"period_ms": 0})", R"({"period_ms": "fast"})", R"({"steps": 3})", "[]", "nonsense"}) {
+    const Response refused = call(http::verb::patch, self, bad);
+    EXPECT_EQ(refused.result(), http::status::unprocessable_entity) << bad;
+    EXPECT_NE(body_json(refused)["detail"].get<std::string>().find("period_ms"), std::string::npos) << bad;
+  }
+  call(http::verb::post, self + "/pause");
+  sessions_->shutdown();
+  sessions_ = std::make_unique<SessionManager>(io_, pool_, *maps_, SessionLimits{}, session_store_.get());
+  router_ = Router();
+  sessions_->register_routes(router_);
+  sessions_->restore();
+  EXPECT_EQ(get(id)["params"]["period_ms"], 2);
+}
+
 TEST_F(SessionsTest, SessionRoutesAreDocumented) {
   std::ifstream in(testing::source_dir() + "/api/openapi.yaml");
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   for (const char* path : {"  /api/sessions:", "  /api/sessions/{id}:", "  /api/sessions/{id}/{action}:",
                            "  /api/sessions/{id}/stream:", "  /api/sessions/{id}/results/{file}:",
-                           "  /api/maps/{id}/comparison:"})
+                           "  /api/maps/{id}/comparison:", "  /api/sessions/{id}/cells/{col}/{row}:", "    patch:"})
     EXPECT_NE(doc.find(path), std::string::npos) << path;
 }
 

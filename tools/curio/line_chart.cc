@@ -40,13 +40,6 @@ Frame frame_of(const LineChart& c) {
   return f;
 }
 
-std::string hex(int k) {
-  const Rgb c = label_colour(k);
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
-  return buf;
-}
-
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -91,7 +84,7 @@ void write_svg(const std::string& path, const std::vector<LineChart>& charts) {
         << ") rotate(-90)\" text-anchor=\"middle\">" << c.y_label << "</text>\n";
     for (std::size_t si = 0; si < c.series.size(); ++si) {
       const ChartSeries& s = c.series[si];
-      const std::string colour = hex(static_cast<int>(si));
+      const std::string colour = hex(label_colour(static_cast<int>(si)));
       out << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
       for (std::size_t i = 0; i < s.x.size(); ++i) out << f.px(s.x[i]) << ',' << f.py(s.mean[i]) << ' ';
       out << "\"/>\n";
