@@ -94,6 +94,14 @@ paths:
         "200": {description: OK, content: {image/png: {}}}
         "404": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
+  /api/maps/{id}/preview:
+    parameters: [{$ref: "#/components/parameters/MapId"}]
+    get:
+      summary: A JPEG of the map at most 2048 px wide or high (what the web client draws under a run), once the words are extracted
+      responses:
+        "200": {description: OK, content: {image/jpeg: {}}}
+        "404": {$ref: "#/components/responses/Problem"}
+        "409": {$ref: "#/components/responses/Problem"}
   /api/sessions:
     get:
       summary: All exploration sessions

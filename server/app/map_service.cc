@@ -24,7 +24,8 @@ nlohmann::json to_json(const MapRecord& r) {
   if (!r.summary_json.empty()) j["words_summary"] = nlohmann::json::parse(r.summary_json, nullptr, false);
   j["links"] = {{"self", "/api/maps/" + std::to_string(r.id)},
                 {"image", "/api/maps/" + std::to_string(r.id) + "/image"},
-                {"thumbnail", "/api/maps/" + std::to_string(r.id) + "/thumbnail"}};
+                {"thumbnail", "/api/maps/" + std::to_string(r.id) + "/thumbnail"},
+                {"preview", "/api/maps/" + std::to_string(r.id) + "/preview"}};
   return j;
 }
 
@@ -130,6 +131,11 @@ void MapService::extract(std::int64_t id) {
     const double scale = 256.0 / std::max(image.bgr.cols, image.bgr.rows);
     cv::resize(image.bgr, thumb, cv::Size(), std::min(1.0, scale), std::min(1.0, scale), cv::INTER_AREA);
     cv::imwrite(store_.thumbnail_path(id).string(), thumb);
+    // What the browser draws under a run: any format (TIFF too), at most 2048 px.
+    cv::Mat preview;
+    const double preview_scale = std::min(1.0, 2048.0 / std::max(image.bgr.cols, image.bgr.rows));
+    cv::resize(image.bgr, preview, cv::Size(), preview_scale, preview_scale, cv::INTER_AREA);
+    cv::imwrite(store_.preview_path(id).string(), preview, {cv::IMWRITE_JPEG_QUALITY, 90});
     nlohmann::json summary;
     for (const auto& r : extracted.reports) summary[r.name] = {{"words", r.words}, {"seconds", r.seconds}};
     summary["cell_px"] = limits_.cell_px;
@@ -254,6 +260,15 @@ void MapService::register_routes(Router& router) {
       throw HttpProblem{http::status::conflict, "Thumbnail not ready",
                         "the map is " + r->status + "; the thumbnail exists once its words are extracted"};
     return bytes_response(http::status::ok, read_file(store_.thumbnail_path(id)), "image/png");
+  });
+  router.add(http::verb::get, "/api/maps/{id}/preview", [this](const Request&, const RouteMatch& m) {
+    const std::int64_t id = map_id(m);
+    const auto r = store_.get(id);
+    if (!r) throw HttpProblem{http::status::not_found, "Unknown map", "no map with id " + std::to_string(id)};
+    if (r->status != "ready")
+      throw HttpProblem{http::status::conflict, "Preview not ready",
+                        "the map is " + r->status + "; the preview exists once its words are extracted"};
+    return bytes_response(http::status::ok, read_file(store_.preview_path(id)), "image/jpeg");
   });
   router.add(http::verb::delete_, "/api/maps/{id}", [this](const Request&, const RouteMatch& m) {
     const std::int64_t id = map_id(m);

@@ -192,6 +192,7 @@ fs::path MapStore::image_path(std::int64_t id) const {
 
 fs::path MapStore::labels_path(std::int64_t id) const { return dir_ / "maps" / std::to_string(id) / "labels.img"; }
 
+fs::path MapStore::preview_path(std::int64_t id) const { return dir_ / "maps" / std::to_string(id) / "preview.jpg"; }
 fs::path MapStore::thumbnail_path(std::int64_t id) const { return dir_ / "maps" / std::to_string(id) / "thumbnail.png"; }
 
 }  // namespace curio::server

@@ -44,6 +44,7 @@ class MapStore {
 
   std::filesystem::path image_path(std::int64_t id) const;
   std::filesystem::path labels_path(std::int64_t id) const;
+  std::filesystem::path preview_path(std::int64_t id) const;  // JPEG, at most 2048 px
   std::filesystem::path thumbnail_path(std::int64_t id) const;
 
  private:

@@ -81,6 +81,10 @@ TEST_F(MapServiceTest, UploadExtractsWordsInTheBackground) {
   ASSERT_NE(service_->words(id), nullptr);
   EXPECT_EQ(call(http::verb::get, "/api/maps/" + std::to_string(id) + "/image").body(), image);
   EXPECT_EQ(call(http::verb::get, "/api/maps/" + std::to_string(id) + "/thumbnail")[http::field::content_type], "image/png");
+  const Response preview = call(http::verb::get, "/api/maps/" + std::to_string(id) + "/preview");
+  EXPECT_EQ(preview[http::field::content_type], "image/jpeg");
+  const cv::Mat decoded = cv::imdecode(std::vector<unsigned char>(preview.body().begin(), preview.body().end()), cv::IMREAD_COLOR);
+  EXPECT_EQ(decoded.cols, 96);  // small maps keep their size
   EXPECT_EQ(body_json(call(http::verb::get, "/api/maps"))["maps"].size(), 1u);
 }
 
@@ -171,7 +175,7 @@ TEST_F(MapServiceTest, OpenApiDocumentMatchesTheRoutes) {
     }
   }
   for (const char* routed : {"/api/health", "/api/metrics", "/api/planners", "/api/maps", "/api/maps/{id}",
-                             "/api/maps/{id}/labels", "/api/maps/{id}/image", "/api/maps/{id}/thumbnail"})
+                             "/api/maps/{id}/labels", "/api/maps/{id}/image", "/api/maps/{id}/thumbnail", "/api/maps/{id}/preview"})
     EXPECT_NE(std::find(documented.begin(), documented.end(), routed), documented.end()) << routed << " undocumented";
 }
 
