@@ -102,6 +102,11 @@ paths:
         "200": {description: OK, content: {image/jpeg: {}}}
         "404": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
+  /api/session-parameters:
+    get:
+      summary: Every session parameter with its default and range (or choices), as POST /api/sessions checks them
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {type: object, properties: {parameters: {type: array, items: {type: object}}}}}}}
   /api/sessions:
     get:
       summary: All exploration sessions

@@ -130,6 +130,8 @@ ExplorationParams session_params(const nlohmann::json& body, const CellGrid& gri
   p.tau = field<double>(body, "tau", p.tau);
   p.budget = field<std::uint64_t>(body, "budget", p.budget);
   p.period = std::chrono::milliseconds(field<int>(body, "period_ms", static_cast<int>(p.period.count())));
+  if (p.period.count() < 1 || p.period.count() > 600'000)
+    invalid("'period_ms' must be in [1, 600000], got " + std::to_string(p.period.count()));
   p.steps = field<int>(body, "steps", p.steps);
   p.seed = field<std::uint64_t>(body, "seed", p.seed);
   try {
@@ -574,7 +576,41 @@ nlohmann::json SessionManager::create(const nlohmann::json& body) {
   return info(*s);
 }
 
+nlohmann::json SessionManager::parameter_specs() const {
+  // The ranges session_params() and ExplorationParams::validate() enforce, with
+  // the defaults of a default ExplorationParams: what a client builds its form from.
+  const ExplorationParams d;
+  const auto number = [](const char* name, double def, double min, double max, const char* help, bool integer) {
+    return nlohmann::json{{"name", name}, {"default", def}, {"min", min}, {"max", max}, {"description", help},
+                          {"type", integer ? "integer" : "number"}};
+  };
+  const auto positive = [](const char* name, double def, const char* help) {
+    return nlohmann::json{{"name", name}, {"default", def}, {"min", 0}, {"exclusive_min", true}, {"max", nullptr},
+                          {"description", help}, {"type", "number"}};
+  };
+  nlohmann::json list = nlohmann::json::array({
+      number("steps", d.steps, 1, limits_.max_steps, "path length: the number of time steps", true),
+      number("budget", static_cast<double>(d.budget), 1, 1e9, "token updates of refinement per step (budget mode)", true),
+      number("period_ms", static_cast<double>(d.period.count()), 1, 600000,
+             "time between steps; in wall-clock mode, refinement fills it", true),
+      number("K", d.model.num_topics, 1, 1024, "number of topics", true),
+      number("seed", static_cast<double>(d.seed), 0, 9007199254740991.0, "runs with the same seed are the same (budget mode)", true),
+      number("cell_px", 16, 4, 256, "cell size in pixels; the map's words are regrouped once per size", true),
+      number("tau", d.tau, 0, 1, "Algorithm 1: share of refinement spent on the newest cell", false),
+      positive("alpha", d.model.alpha, "Dirichlet prior on topics in a neighbourhood"),
+      positive("beta", d.model.beta, "Dirichlet prior on words in a topic"),
+      number("delta", d.model.delta, 0, 64, "neighbourhood radius in cells", true),
+  });
+  list.push_back({{"name", "mode"}, {"default", to_string(d.mode)}, {"type", "string"},
+                  {"enum", {"budget", "wall-clock"}},
+                  {"description", "budget: a fixed amount of refinement per step (reproducible); wall-clock: refine for the period"}});
+  return list;
+}
+
 void SessionManager::register_routes(Router& router) {
+  router.add(http::verb::get, "/api/session-parameters", [this](const Request&, const RouteMatch&) {
+    return json_response(http::status::ok, {{"parameters", parameter_specs()}});
+  });
   router.add(http::verb::post, "/api/sessions", [this](const Request& req, const RouteMatch&) {
     const auto body = nlohmann::json::parse(req.body(), nullptr, false);
     if (body.is_discarded()) invalid("the body is not valid JSON");

@@ -77,6 +77,7 @@ class SessionManager {
   void absorb_step(Session& s, nlohmann::json& frame);
   void set_period(const std::shared_ptr<Session>& s, const nlohmann::json& body);
   nlohmann::json cell_json(Session& s, int col, int row);
+  nlohmann::json parameter_specs() const;
   void compute_results(const std::shared_ptr<Session>& s);
   std::filesystem::path results_path(std::int64_t id, const std::string& file) const;
 

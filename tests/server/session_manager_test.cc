@@ -315,12 +315,50 @@ TEST_F(SessionsTest, PeriodChangesWhileRunningAndSurvivesARestart) {
   EXPECT_EQ(get(id)["params"]["period_ms"], 2);
 }
 
+TEST_F(SessionsTest, DeclaredParameterRangesAreTheOnesEnforced) {
+  const auto specs = body_json(call(http::verb::get, "/api/session-parameters"))["parameters"];
+  ASSERT_GE(specs.size(), 10u);
+  const auto create_with = [&](const std::string& name, const nlohmann::json& value) {
+    nlohmann::json body{{"map_id", map_id_}, {"autostart", false}, {"steps", 1}};
+    body[name] = value;
+    const Response r = call(http::verb::post, "/api/sessions", body.dump());
+    if (r.result() == http::status::created)
+      call(http::verb::delete_, "/api/sessions/" + std::to_string(body_json(r)["id"].get<int>()));
+    return r.result();
+  };
+  for (const auto& spec : specs) {
+    const std::string name = spec["name"];
+    SCOPED_TRACE(name);
+    if (spec["type"] == "string") {
+      for (const auto& choice : spec["enum"]) EXPECT_EQ(create_with(name, choice), http::status::created);
+      EXPECT_EQ(create_with(name, "no-such-choice"), http::status::unprocessable_entity);
+      continue;
+    }
+    const bool integer = spec["type"] == "integer";
+    const double lo = spec["min"];
+    const auto value = [&](double v) { return integer ? nlohmann::json(static_cast<std::int64_t>(v)) : nlohmann::json(v); };
+    EXPECT_EQ(create_with(name, spec["default"]), http::status::created);
+    if (spec.value("exclusive_min", false)) {
+      EXPECT_EQ(create_with(name, value(lo)), http::status::unprocessable_entity);
+    } else {
+      EXPECT_EQ(create_with(name, value(lo)), http::status::created);
+      if (name != "seed") {
+        EXPECT_EQ(create_with(name, value(lo - 1)), http::status::unprocessable_entity);
+      }
+    }
+    if (!spec["max"].is_null() && name != "seed") {
+      EXPECT_EQ(create_with(name, value(spec["max"].get<double>() + 1)), http::status::unprocessable_entity);
+    }
+  }
+}
+
 TEST_F(SessionsTest, SessionRoutesAreDocumented) {
   std::ifstream in(testing::source_dir() + "/api/openapi.yaml");
   const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   for (const char* path : {"  /api/sessions:", "  /api/sessions/{id}:", "  /api/sessions/{id}/{action}:",
                            "  /api/sessions/{id}/stream:", "  /api/sessions/{id}/results/{file}:",
-                           "  /api/maps/{id}/comparison:", "  /api/sessions/{id}/cells/{col}/{row}:", "    patch:"})
+                           "  /api/maps/{id}/comparison:", "  /api/sessions/{id}/cells/{col}/{row}:", "    patch:",
+                           "  /api/session-parameters:"})
     EXPECT_NE(doc.find(path), std::string::npos) << path;
 }
 

@@ -1,0 +1,102 @@
+// A session's WebSocket stream that keeps itself connected: it reconnects
+// with backoff after a network drop or a server restart, and the server's
+// hello on every (re)connection resyncs the viewer. Lost frames (a "dropped"
+// notice, or a step that skips ahead) trigger an explicit resync.
+
+import {accessToken} from './api.js';
+import {parseLabelGrid} from './run_state.js';
+
+export class SessionStream {
+  // handlers: hello(snapshot), step(step), grid(grid), state(state),
+  // results(summary), dropped(count), goodbye(reason), status({connected, attempt, lagMs})
+  constructor(sessionId, handlers) {
+    this.id = sessionId;
+    this.handlers = handlers;
+    this.attempt = 0;
+    this.closed = false;
+    this.dropped = 0;
+    this.minDelay = Infinity;  // smallest (arrival − publication): the baseline for lag
+    this.lagMs = 0;
+    this.connect();
+  }
+
+  url() {
+    const proto = location.protocol === 'https:' ? 'wss' : 'ws';
+    const token = accessToken();
+    return `${proto}://${location.host}/api/sessions/${this.id}/stream${token ? `?token=${encodeURIComponent(token)}` : ''}`;
+  }
+
+  connect() {
+    if (this.closed) return;
+    const ws = new WebSocket(this.url());
+    ws.binaryType = 'arraybuffer';
+    this.ws = ws;
+    ws.onopen = () => {
+      this.attempt = 0;
+      this.minDelay = Infinity;  // the server may have restarted: a new clock
+      this.status(true);
+    };
+    ws.onmessage = e => this.receive(e.data);
+    ws.onclose = () => {
+      if (this.ws !== ws) return;
+      this.ws = null;
+      if (this.closed) return;
+      this.status(false);
+      // 0.25 s, 0.5 s, 1 s, 2 s, then every 3 s: quick after a blip, gentle during an outage.
+      const delay = Math.min(3000, 250 * 2 ** this.attempt++);
+      this.retry = setTimeout(() => this.connect(), delay);
+    };
+  }
+
+  status(connected) {
+    this.handlers.status?.({connected, attempt: this.attempt, lagMs: this.lagMs, dropped: this.dropped});
+  }
+
+  receive(data) {
+    if (data instanceof ArrayBuffer) {
+      try {
+        this.handlers.grid?.(parseLabelGrid(data));
+      } catch (e) {
+        console.warn(e.message);
+      }
+      return;
+    }
+    const frame = JSON.parse(data);
+    if (frame.sent_us !== undefined) this.measureLag(frame.sent_us);
+    switch (frame.type) {
+      case 'hello': this.handlers.hello?.(frame.data); break;
+      case 'step': if (this.handlers.step?.(frame.data) === 'gap') this.resync(); break;
+      case 'state': this.handlers.state?.(frame.data.state); break;
+      case 'results': this.handlers.results?.(frame.data); break;
+      case 'dropped':
+        this.dropped += frame.count;
+        this.handlers.dropped?.(this.dropped);
+        this.resync();
+        break;
+      case 'goodbye':
+        this.handlers.goodbye?.(frame.reason);
+        if (/deleted/.test(frame.reason)) this.close();
+        break;
+    }
+  }
+
+  // The publication time is the server's steady clock, so only differences
+  // mean anything: lag is how much later than its best this viewer hears.
+  measureLag(sentUs) {
+    const delay = performance.now() - sentUs / 1000;
+    this.minDelay = Math.min(this.minDelay, delay);
+    this.lagMs = delay - this.minDelay;
+    this.status(true);
+  }
+
+  resync() {
+    if (this.ws?.readyState === WebSocket.OPEN) this.ws.send(JSON.stringify({type: 'resync'}));
+  }
+
+  close() {
+    this.closed = true;
+    clearTimeout(this.retry);
+    this.ws?.close();
+    this.ws = null;
+  }
+}
