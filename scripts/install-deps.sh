@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Curio builds and tests with. Safe to re-run:
-# apt-get skips what is already there.
+# apt-get skips what is already there. With --test, also what the browser
+# tests need: Debian's Chromium (never a browser downloaded by a test tool)
+# and Node.js with npm, unless a Node.js is already installed.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -8,6 +10,11 @@ packages=(
   libboost-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+if [ "${1:-}" = "--test" ]; then
+  packages+=(chromium)
+  command -v node >/dev/null || packages+=(nodejs)
+  command -v npm >/dev/null || packages+=(npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -37,3 +37,15 @@ function(curio_server_test name)
 endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_manager_test.cc server/stream_test.cc)
+
+# The web client (web/): its pure logic under Node, and end-to-end in Debian's
+# Chromium through playwright-core (tests/web/README.md). Node is required:
+# a browser test that silently disappears would be a test that cannot fail.
+find_program(CURIO_NODE node REQUIRED)
+add_test(NAME web_client_logic COMMAND ${CURIO_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/run_state.test.mjs)
+add_test(NAME web_e2e COMMAND ${CURIO_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/e2e.test.mjs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(web_e2e PROPERTIES
+  ENVIRONMENT "CURIO_BUILD_DIR=${CMAKE_BINARY_DIR};CURIO_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
+  # It runs a server and a browser and reads the clock: alone, so other tests cannot starve it.
+  RUN_SERIAL TRUE TIMEOUT 900)

@@ -165,7 +165,7 @@ TEST_F(MapServiceTest, OpenApiDocumentMatchesTheRoutes) {
     if (line.rfind("  /api/", 0) == 0 && line.back() == ':') documented.push_back(line.substr(2, line.size() - 3));
   EXPECT_GE(documented.size(), 8u);
   for (std::string path : documented) {
-    if (path.rfind("/api/sessions", 0) == 0 || path.ends_with("/comparison"))
+    if (path.rfind("/api/session", 0) == 0 || path.ends_with("/comparison"))
       continue;  // SessionManager's routes: checked in its own test
     const auto brace = path.find("{id}");
     if (brace != std::string::npos) path.replace(brace, 4, "999");

@@ -66,13 +66,23 @@ export class LineChart {
     ctx.clearRect(0, 0, w, h);
     ctx.fillStyle = getComputedStyle(this.canvas).color || '#222';
     const ink = ctx.fillStyle;
-    ctx.font = '600 13px system-ui, sans-serif';
+    ctx.font = '600 14px system-ui, sans-serif';
     ctx.textAlign = 'left';
     ctx.textBaseline = 'top';
     ctx.fillText(this.title, 8, 4);
 
     const points = this.series.flatMap(s => s.points).filter(p => Number.isFinite(p[1]));
-    const left = 52, right = 10, top = 26, bottom = 34;
+    // The legend: a wrapping row under the title, so it never covers the lines.
+    ctx.font = '12px system-ui, sans-serif';
+    const legend = [];
+    let lx = 52, ly = 24;
+    for (const s of this.series) {
+      const width = ctx.measureText(s.name).width + 26;
+      if (lx + width > w - 8 && lx > 52) { lx = 52; ly += 16; }
+      legend.push({s, x: lx, y: ly});
+      lx += width;
+    }
+    const left = 52, right = 10, top = (legend.length ? ly + 22 : 26), bottom = 34;
     const pw = w - left - right, ph = h - top - bottom;
     if (!points.length || pw < 20 || ph < 20) {
       ctx.font = '12px system-ui, sans-serif';
@@ -88,7 +98,7 @@ export class LineChart {
 
     ctx.strokeStyle = 'rgba(128,128,128,0.35)';
     ctx.lineWidth = 1;
-    ctx.font = '11px system-ui, sans-serif';
+    ctx.font = '12px system-ui, sans-serif';
     ctx.fillStyle = ink;
     const ys = niceStep(y1 - y0, 4);
     ctx.textAlign = 'right';
@@ -111,9 +121,14 @@ export class LineChart {
     ctx.fillText(this.yLabel, 0, -2);
     ctx.restore();
 
-    let legendX = left + pw;
-    ctx.textAlign = 'right';
+    ctx.textAlign = 'left';
     ctx.textBaseline = 'top';
+    for (const {s, x, y} of legend) {
+      ctx.fillStyle = s.colour;
+      ctx.fillRect(x, y + 5, 16, 3);
+      ctx.fillStyle = ink;
+      ctx.fillText(s.name, x + 20, y);
+    }
     for (const s of [...this.series].reverse()) {
       ctx.lineWidth = 2;
       ctx.strokeStyle = s.colour;
@@ -133,13 +148,6 @@ export class LineChart {
         ctx.fill();
       }
       ctx.setLineDash([]);
-      ctx.fillStyle = ink;
-      ctx.font = '11px system-ui, sans-serif';
-      const tw = ctx.measureText(s.name).width;
-      ctx.fillText(s.name, legendX, 6);
-      ctx.fillStyle = s.colour;
-      ctx.fillRect(legendX - tw - 16, 10, 12, 3);
-      legendX -= tw + 26;
     }
   }
 }
