@@ -42,7 +42,8 @@ curio_server_test(server_test server/router_test.cc server/map_service_test.cc s
 # Chromium through playwright-core (tests/web/README.md). Node is required:
 # a browser test that silently disappears would be a test that cannot fail.
 find_program(CURIO_NODE node REQUIRED)
-add_test(NAME web_client_logic COMMAND ${CURIO_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/run_state.test.mjs)
+add_test(NAME web_client_logic COMMAND ${CURIO_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/run_state.test.mjs
+  ${CMAKE_CURRENT_SOURCE_DIR}/web/stream.test.mjs)
 add_test(NAME web_e2e COMMAND ${CURIO_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/e2e.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(web_e2e PROPERTIES

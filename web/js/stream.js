@@ -17,7 +17,21 @@ export class SessionStream {
     this.dropped = 0;
     this.minDelay = Infinity;  // smallest (arrival − publication): the baseline for lag
     this.lagMs = 0;
+    this.staleAfterMs = null;
+    this.lastFrameAt = performance.now();
+    // A connection can die without a close (a laptop's sleep, a dropped
+    // route): while frames are expected, silence for too long means reconnect.
+    this.watchdog = setInterval(() => {
+      if (this.staleAfterMs && this.ws?.readyState === WebSocket.OPEN &&
+          performance.now() - this.lastFrameAt > this.staleAfterMs) this.abandon();
+    }, 1000);
     this.connect();
+  }
+
+  // Frames should arrive at least this often (ms), or null when none are due (paused, finished).
+  expectFramesWithin(ms) {
+    this.staleAfterMs = ms;
+    this.lastFrameAt = performance.now();
   }
 
   url() {
@@ -40,12 +54,28 @@ export class SessionStream {
     ws.onclose = () => {
       if (this.ws !== ws) return;
       this.ws = null;
-      if (this.closed) return;
-      this.status(false);
-      // 0.25 s, 0.5 s, 1 s, 2 s, then every 3 s: quick after a blip, gentle during an outage.
-      const delay = Math.min(3000, 250 * 2 ** this.attempt++);
-      this.retry = setTimeout(() => this.connect(), delay);
+      this.reconnectLater();
     };
+  }
+
+  reconnectLater() {
+    if (this.closed) return;
+    this.status(false);
+    // 0.25 s, 0.5 s, 1 s, 2 s, then every 3 s: quick after a blip, gentle during an outage.
+    const delay = Math.min(3000, 250 * 2 ** this.attempt++);
+    clearTimeout(this.retry);
+    this.retry = setTimeout(() => this.connect(), delay);
+  }
+
+  // Gives up on a silent socket without waiting for its close handshake.
+  abandon() {
+    const ws = this.ws;
+    this.ws = null;
+    if (ws) {
+      ws.onclose = ws.onmessage = null;
+      ws.close();
+    }
+    this.reconnectLater();
   }
 
   status(connected) {
@@ -53,6 +83,7 @@ export class SessionStream {
   }
 
   receive(data) {
+    this.lastFrameAt = performance.now();
     if (data instanceof ArrayBuffer) {
       try {
         this.handlers.grid?.(parseLabelGrid(data));
@@ -96,6 +127,7 @@ export class SessionStream {
   close() {
     this.closed = true;
     clearTimeout(this.retry);
+    clearInterval(this.watchdog);
     this.ws?.close();
     this.ws = null;
   }

@@ -90,6 +90,8 @@ export function mountSession(main, idText) {
 
   function refreshControls() {
     const st = run.state;
+    const periodMs = run.session?.params?.period_ms ?? 200;
+    stream?.expectFramesWithin(st === 'running' ? Math.max(15000, 5 * periodMs) : null);
     stateBadge.textContent = st;
     stateBadge.className = `badge state-${st}`;
     playB.disabled = !['paused', 'created', 'interrupted'].includes(st);
