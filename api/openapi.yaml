@@ -289,6 +289,7 @@ components:
         steps_done: {type: integer}
         late_steps: {type: integer}
         has_truth: {type: boolean, description: "the map had labels at the first step: steps carry online_vs_truth"}
+        results_ready: {type: boolean, description: "the results files exist (after a finished session's \"results\" frame)"}
         params: {type: object}
         last_step: {type: object, description: "position, the new cell's labels, candidates' weights and perplexities, topic weights, path perplexity"}
         links: {type: object}

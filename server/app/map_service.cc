@@ -1,5 +1,6 @@
 #include "server/app/map_service.h"
 
+#include <cctype>
 #include <boost/asio/post.hpp>
 #include <chrono>
 #include <fstream>
@@ -252,24 +253,20 @@ void MapService::register_routes(Router& router) {
     const std::string type = r->format == "JPEG" ? "image/jpeg" : r->format == "TIFF" ? "image/tiff" : "image/png";
     return bytes_response(http::status::ok, read_file(store_.image_path(id)), type);
   });
-  router.add(http::verb::get, "/api/maps/{id}/thumbnail", [this](const Request&, const RouteMatch& m) {
-    const std::int64_t id = map_id(m);
-    const auto r = store_.get(id);
-    if (!r) throw HttpProblem{http::status::not_found, "Unknown map", "no map with id " + std::to_string(id)};
-    if (r->status != "ready")
-      throw HttpProblem{http::status::conflict, "Thumbnail not ready",
-                        "the map is " + r->status + "; the thumbnail exists once its words are extracted"};
-    return bytes_response(http::status::ok, read_file(store_.thumbnail_path(id)), "image/png");
-  });
-  router.add(http::verb::get, "/api/maps/{id}/preview", [this](const Request&, const RouteMatch& m) {
-    const std::int64_t id = map_id(m);
-    const auto r = store_.get(id);
-    if (!r) throw HttpProblem{http::status::not_found, "Unknown map", "no map with id " + std::to_string(id)};
-    if (r->status != "ready")
-      throw HttpProblem{http::status::conflict, "Preview not ready",
-                        "the map is " + r->status + "; the preview exists once its words are extracted"};
-    return bytes_response(http::status::ok, read_file(store_.preview_path(id)), "image/jpeg");
-  });
+  // Pictures made by the extraction: there once the map is ready.
+  const auto picture_route = [&](const std::string& route, const std::string& what, auto path_of, const char* type) {
+    router.add(http::verb::get, route, [this, what, path_of, type](const Request&, const RouteMatch& m) {
+      const std::int64_t id = map_id(m);
+      const auto r = store_.get(id);
+      if (!r) throw HttpProblem{http::status::not_found, "Unknown map", "no map with id " + std::to_string(id)};
+      if (r->status != "ready")
+        throw HttpProblem{http::status::conflict, static_cast<char>(std::toupper(what[0])) + what.substr(1) + " not ready",
+                          "the map is " + r->status + "; its " + what + " exists once its words are extracted"};
+      return bytes_response(http::status::ok, read_file((store_.*path_of)(id)), type);
+    });
+  };
+  picture_route("/api/maps/{id}/thumbnail", "thumbnail", &MapStore::thumbnail_path, "image/png");
+  picture_route("/api/maps/{id}/preview", "preview", &MapStore::preview_path, "image/jpeg");
   router.add(http::verb::delete_, "/api/maps/{id}", [this](const Request&, const RouteMatch& m) {
     const std::int64_t id = map_id(m);
     const auto r = store_.get(id);

@@ -45,6 +45,7 @@ struct SessionManager::Session {
   std::unordered_map<CellId, double> seen_perplexity;  // latest planner perplexity of each candidate
   std::vector<std::string> topic_colours;
   bool has_truth = false;
+  bool results_ready = false;  // summary.json and the rest are written
 };
 
 namespace {
@@ -107,6 +108,7 @@ nlohmann::json info(Session& s) {
             {"tau", s.params.tau}, {"mode", to_string(s.params.mode)}, {"budget", s.params.budget},
             {"period_ms", s.period.count()}, {"steps", s.params.steps}, {"seed", s.params.seed}}},
           {"has_truth", s.has_truth},
+          {"results_ready", s.results_ready},
           {"last_step", s.last_step},
           {"links", {{"self", "/api/sessions/" + std::to_string(s.id)}}}};
 }
@@ -202,6 +204,7 @@ void SessionManager::restore() {
       }
       s->steps_done = s->run->records().size();
       s->state = state;
+      s->results_ready = !limits_.results_dir.empty() && std::filesystem::exists(results_path(s->id, "summary.json"));
       s->error = r.error;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -425,6 +428,7 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
   {
     std::lock_guard<std::mutex> lock(s->mutex);
     s->in_flight = false;
+    s->results_ready = true;
   }
   if (hub_) hub_->publish(s->id, "results", summary.dump());
 }

@@ -209,6 +209,7 @@ TEST_F(SessionsTest, FinishedSessionsHaveResultsAndAComparison) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_EQ(summary.result(), http::status::ok);
+  wait_for(id, [](const auto& rec) { return rec["results_ready"].template get<bool>(); });
   const auto s = body_json(summary);
   EXPECT_EQ(s["steps"], 10);
   EXPECT_TRUE(s["vs_truth"]["words"].contains("mi_bits"));

@@ -40,8 +40,18 @@ test('upload a real map with its labels and watch its words being extracted', {t
   const mosaic = makeMosaic(tempDir('mosaic'));
   await page.goto(server.base);
   await page.waitForSelector('text=No maps yet');
-  await page.setInputFiles('#map-file', mosaic.image);
-  await page.setInputFiles('#label-file', mosaic.labels);
+  // The map through the keyboard: focus the drop zone, Enter opens the file picker.
+  await page.focus('.drop-zone >> nth=0');
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Enter')]);
+  await chooser.setFiles(mosaic.image);
+  // The labels by drag and drop.
+  await page.evaluate(async ({b64, name}) => {
+    const bytes = Uint8Array.from(atob(b64), c => c.charCodeAt(0));
+    const dt = new DataTransfer();
+    dt.items.add(new File([bytes], name, {type: 'image/png'}));
+    document.querySelectorAll('.drop-zone')[1].dispatchEvent(new DragEvent('drop', {dataTransfer: dt, bubbles: true, cancelable: true}));
+  }, {b64: fs.readFileSync(mosaic.labels).toString('base64'), name: 'labels.png'});
+  assert.match(await page.textContent('.drop-zone >> nth=1'), /labels\.png/);
   await page.fill('#map-name', 'e2e mosaic');
   await page.click('button:has-text("Upload")');
   const card = page.locator('.map-card', {hasText: 'e2e mosaic'});

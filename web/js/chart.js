@@ -4,6 +4,7 @@
 // readers (aria-label).
 
 import {fmt} from './dom.js';
+import {CanvasWidget} from './canvas_widget.js';
 
 function niceStep(range, target) {
   const raw = range / Math.max(1, target);
@@ -12,20 +13,14 @@ function niceStep(range, target) {
   return 10 * mag;
 }
 
-export class LineChart {
+export class LineChart extends CanvasWidget {
   constructor(container, {title, xLabel = 'step', yLabel = '', height = 200}) {
+    super(container, 'chart');
     this.title = title;
     this.xLabel = xLabel;
     this.yLabel = yLabel;
     this.height = height;
     this.series = [];
-    this.canvas = document.createElement('canvas');
-    this.canvas.className = 'chart';
-    this.canvas.setAttribute('role', 'img');
-    container.append(this.canvas);
-    this.container = container;
-    this.resizer = new ResizeObserver(() => this.invalidate());
-    this.resizer.observe(container);
   }
 
   // series: [{name, colour, points: [[x, y], ...], dashed}]
@@ -37,19 +32,6 @@ export class LineChart {
     });
     this.canvas.setAttribute('aria-label', `${this.title}. ${parts.join('; ')}`);
     this.invalidate();
-  }
-
-  invalidate() {
-    if (this.pending) return;
-    this.pending = requestAnimationFrame(() => {
-      this.pending = 0;
-      this.draw();
-    });
-  }
-
-  destroy() {
-    this.resizer.disconnect();
-    cancelAnimationFrame(this.pending);
   }
 
   draw() {

@@ -5,6 +5,7 @@
 // anything changes. Hover (or the arrow keys, once focused) picks a cell.
 
 import {NOT_VISITED} from './run_state.js';
+import {CanvasWidget} from './canvas_widget.js';
 
 export const LAYERS = [
   {key: 'labels', name: 'Topic labels', alpha: 0.55},
@@ -28,8 +29,9 @@ export function pathColour(t) {
   return `hsl(${Math.round(240 * (1 - t))}, 90%, 48%)`;
 }
 
-export class MapView {
+export class MapView extends CanvasWidget {
   constructor(container, {mapWidth, mapHeight, imageUrl, label = 'Map', compact = false}) {
+    super(container, 'map-canvas');
     this.mapWidth = mapWidth;
     this.mapHeight = mapHeight;
     this.compact = compact;
@@ -38,18 +40,13 @@ export class MapView {
     this.run = null;
     this.cursor = null;  // the highlighted cell [col, row]
     this.onPick = null;  // (cell or null) → void
-    this.canvas = document.createElement('canvas');
-    this.canvas.className = 'map-canvas';
+    // The whole map stays in view: on a tall monitor a square map would otherwise outgrow the screen.
+    if (!compact) container.style.maxWidth = `calc(86vh * ${mapWidth / mapHeight})`;
     this.canvas.tabIndex = compact ? -1 : 0;
-    this.canvas.setAttribute('role', 'img');
     this.canvas.setAttribute('aria-label', label);
-    container.append(this.canvas);
     this.image = new Image();
     this.image.onload = () => this.invalidate();
     this.image.src = imageUrl;
-    this.resizer = new ResizeObserver(() => this.invalidate());
-    this.resizer.observe(container);
-    this.container = container;
     if (!compact) this.bindPointer();
   }
 
@@ -61,20 +58,6 @@ export class MapView {
   setLayer(key, changes) {
     Object.assign(this.layers[key], changes);
     this.invalidate();
-  }
-
-  invalidate() {
-    if (this.pending) return;
-    this.pending = requestAnimationFrame(() => {
-      this.pending = 0;
-      this.draw();
-    });
-  }
-
-  destroy() {
-    this.resizer.disconnect();
-    cancelAnimationFrame(this.pending);
-    this.canvas.remove();
   }
 
   // Canvas pixels per map pixel.

@@ -5,7 +5,9 @@ import * as API from '../api.js';
 import {h, fmt} from '../dom.js';
 import {LineChart} from '../chart.js';
 
-export function resultsPanel(id, summary, hasTruth) {
+export function resultsPanel(id, summary) {
+  // The results were measured against the map's labels as they were at the end.
+  const hasTruth = Boolean(summary.vs_truth?.words);
   const url = f => API.resultUrl(id, f);
   const row = (name, a) => h('tr', {}, h('th', {scope: 'row'}, name),
     h('td', {class: 'num'}, a ? fmt(a.mi_bits, 4) : '–'), h('td', {class: 'num'}, a ? fmt(a.nmi, 4) : '–'));

@@ -164,31 +164,56 @@ export function mountSession(main, idText) {
     }
     if (!alive) return;
     run.results = summary;
-    fill(resultsBox, resultsPanel(id, summary, run.session?.has_truth));
+    if (summary.error) fill(resultsBox, h('p', {class: 'form-error', role: 'alert'}, summary.error));
+    else fill(resultsBox, resultsPanel(id, summary));
   }
 
   const redraw = () => { view?.invalidate(); refreshControls(); };
 
-  API.session(id).then(async s => {
-    map = await API.map(s.map_id);
+  // Between the last step and the "results" frame: labelling the whole map takes a moment.
+  function pendingResults() {
+    if (run.state === 'finished' && !run.results)
+      fill(resultsBox, h('p', {role: 'status'}, h('progress', {'aria-label': 'computing results'}),
+        ' Labelling the whole map and measuring it…'));
+  }
+
+  // The map under the run; asked for again on a later hello if the server was away.
+  let mapRequested = false;
+  async function loadMap(s) {
+    if (map || mapRequested) return;
+    mapRequested = true;
+    try {
+      map = await API.map(s.map_id);
+    } catch {
+      mapRequested = false;
+      return;
+    }
+    if (!alive) return;
     crumbs.append(' / ', h('a', {href: `#/maps/${map.id}`}, map.name), ` / session ${id}`);
     title.textContent = `Session ${id}: ${s.params.planner} on ${map.name}`;
-    period.value = s.params.period_ms;
+    if (period.value === '') period.value = s.params.period_ms;
     ensureView();
-  }).catch(e => {
-    fill(title, `Session ${id}`);
-    alertError(e.title || 'Session unavailable', e.detail || e.message);
+  }
+
+  API.session(id).then(loadMap).catch(e => {
+    if (e.status === 404) {
+      stream.close();
+      fill(main, h('h1', {}, `No session ${id}`),
+        h('p', {}, 'It was deleted, or never existed. ', h('a', {href: '#/sessions'}, 'See every session'), '.'));
+    }
   });
 
   stream = new SessionStream(id, {
     hello: snapshot => {
       run.applyHello(snapshot);
       if (period.value === '' && snapshot.params) period.value = snapshot.params.period_ms;
+      loadMap(snapshot);
       ensureView();
       refreshLegend();
       refreshCharts();
       redraw();
-      if (snapshot.state === 'finished' && !run.results) showResults();
+      if (snapshot.results_ready && !run.results) showResults();
+      else if (!run.results) pendingResults();
     },
     step: step => {
       const outcome = run.applyStep(step);
@@ -201,11 +226,8 @@ export function mountSession(main, idText) {
     grid: grid => {
       if (run.applyGrid(grid)) { refreshLegend(); view?.invalidate(); }
     },
-    state: st => { run.applyState(st); refreshControls(); },
-    results: summary => {
-      if (summary.error) alertError('No results', summary.error);
-      else showResults(summary);
-    },
+    state: st => { run.applyState(st); refreshControls(); pendingResults(); },
+    results: summary => showResults(summary),
     dropped: n => { droppedOut.textContent = n; },
     goodbye: reason => { connBadge.textContent = `closed: ${reason}`; },
     status: ({connected, attempt, lagMs, dropped}) => {
