@@ -202,7 +202,7 @@ paths:
       - {$ref: "#/components/parameters/SessionId"}
       - {name: action, in: path, required: true, schema: {type: string, enum: [pause, resume, step, stop]}}
     post:
-      summary: Pause, resume, single-step (paused or created sessions) or stop a session
+      summary: Pause, resume, single-step (paused or created sessions) or stop a session (a stopped session that took steps gets the results of its path so far)
       responses:
         "202": {description: Accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
         "404": {$ref: "#/components/responses/Problem"}

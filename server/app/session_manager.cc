@@ -346,13 +346,22 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
   }
   persist(*s);
   if (finished || !failure.empty()) publish_state(*s);
-  if (finished && failure.empty() && !limits_.results_dir.empty()) {
+  bool stopped = false;
+  {
     std::lock_guard<std::mutex> lock(s->mutex);
-    if (!s->in_flight) {
-      s->in_flight = true;  // results hold the run too
-      boost::asio::post(workers_, [this, s] { compute_results(s); });
-    }
+    stopped = s->state == "finished";  // stopped while this step ran
   }
+  if ((finished || stopped) && failure.empty()) start_results(s);
+}
+
+void SessionManager::start_results(const std::shared_ptr<Session>& s) {
+  // A session that ran to its end, or was stopped after at least one step:
+  // its results are those of the path so far.
+  if (limits_.results_dir.empty()) return;
+  std::lock_guard<std::mutex> lock(s->mutex);
+  if (s->in_flight || s->results_ready || s->steps_done == 0) return;
+  s->in_flight = true;  // results hold the run too
+  boost::asio::post(workers_, [this, s] { compute_results(s); });
 }
 
 std::filesystem::path SessionManager::results_path(std::int64_t id, const std::string& file) const {
@@ -388,6 +397,10 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
       over_steps.push_back({{"steps", steps}, {"vs_truth", {{"words", agreement(e.truth_words)}, {"cells", agreement(e.truth_cells)}}},
                             {"vs_batch", {{"words", agreement(e.batch_words)}, {"cells", agreement(e.batch_cells)}}}});
     }
+    if (over_steps.empty() || over_steps.back()["steps"] != s->run->records().size())  // stopped early
+      over_steps.push_back({{"steps", s->run->records().size()},
+                            {"vs_truth", {{"words", agreement(eval.truth_words)}, {"cells", agreement(eval.truth_cells)}}},
+                            {"vs_batch", {{"words", agreement(eval.batch_words)}, {"cells", agreement(eval.batch_cells)}}}});
     s->checkpoints.clear();  // their memory is no longer needed
     nlohmann::json colours = nlohmann::json::array();
     for (int k = 0; k < phi.num_topics; ++k) colours.push_back(hex(label_colour(aligned_colour_index(k, eval.colour_of_topic))));
@@ -691,6 +704,7 @@ void SessionManager::register_routes(Router& router) {
     }
     persist(*s);
     publish_state(*s);
+    if (action == "stop") start_results(s);
     return json_response(http::status::accepted, info(*s));
   });
   router.add(http::verb::get, "/api/sessions/{id}/results/{file}", [this](const Request&, const RouteMatch& m) {

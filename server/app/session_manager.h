@@ -78,6 +78,7 @@ class SessionManager {
   void set_period(const std::shared_ptr<Session>& s, const nlohmann::json& body);
   nlohmann::json cell_json(Session& s, int col, int row);
   nlohmann::json parameter_specs() const;
+  void start_results(const std::shared_ptr<Session>& s);
   void compute_results(const std::shared_ptr<Session>& s);
   std::filesystem::path results_path(std::int64_t id, const std::string& file) const;
 

@@ -235,6 +235,24 @@ TEST_F(SessionsTest, FinishedSessionsHaveResultsAndAComparison) {
   EXPECT_TRUE(cmp["sessions"][0]["vs_truth"]["words"].contains("mi_bits"));
 }
 
+TEST_F(SessionsTest, StoppingEarlyGivesTheResultsOfThePathSoFar) {
+  const int id = create({{"steps", 100000}, {"budget", 500}, {"period_ms", 5}, {"K", 3}})["id"];
+  wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 4; });
+  ASSERT_EQ(call(http::verb::post, "/api/sessions/" + std::to_string(id) + "/stop").result(), http::status::accepted);
+  const auto done = wait_for(id, [](const auto& s) { return s["results_ready"].template get<bool>(); });
+  const auto summary = body_json(call(http::verb::get, "/api/sessions/" + std::to_string(id) + "/results/summary.json"));
+  EXPECT_EQ(summary["steps"], done["steps_done"]);
+  EXPECT_EQ(summary["over_steps"].back()["steps"], done["steps_done"]);
+  EXPECT_TRUE(summary["vs_truth"]["words"].contains("mi_bits"));
+  // Stopped before its first step: nothing to measure, so no results, and no waiting for them.
+  const int idle = create({{"steps", 10}, {"autostart", false}})["id"];
+  call(http::verb::post, "/api/sessions/" + std::to_string(idle) + "/stop");
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_FALSE(get(idle)["results_ready"].get<bool>());
+  EXPECT_EQ(call(http::verb::get, "/api/sessions/" + std::to_string(idle) + "/results/summary.json").result(),
+            http::status::conflict);
+}
+
 TEST_F(SessionsTest, CellSizeIsPerSession) {
   const auto s = create({{"steps", 3}, {"budget", 200}, {"cell_px", 32}, {"autostart", false}});
   EXPECT_EQ(s["cell_px"], 32);

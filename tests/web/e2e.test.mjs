@@ -11,8 +11,8 @@ import {after, before, test} from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import {ARTIFACTS, Server, assertNoBlankCanvases, canvasDigest, freePort, launch, makeMosaic, screenshot, sleep,
-  tempDir, until, watchConsole} from './harness.mjs';
+import {ARTIFACTS, Server, assertNoBlankCanvases, canvasDigest, freePort, launch, makeMosaic, reportingFailure,
+  screenshot, sleep, tempDir, until, watchConsole} from './harness.mjs';
 
 let server, browser, page, mapId, sessionId;
 const errors = [];
@@ -28,6 +28,9 @@ before(async () => {
   browser = await launch();
   page = await browser.context.newPage();
   watchConsole(page, errors);
+  // Intercept file choosers from the start: enabling it only when a test
+  // waits for one races the chooser itself and can miss it.
+  page.on('filechooser', () => {});
 });
 
 after(async () => {
@@ -36,7 +39,7 @@ after(async () => {
   if (browser) fs.rmSync(browser.profile, {recursive: true, force: true});
 });
 
-test('upload a real map with its labels and watch its words being extracted', {timeout: 90000}, async () => {
+test('upload a real map with its labels and watch its words being extracted', {timeout: 90000}, () => reportingFailure('01', page, server, async () => {
   const mosaic = makeMosaic(tempDir('mosaic'));
   await page.goto(server.base);
   await page.waitForSelector('text=No maps yet');
@@ -61,9 +64,9 @@ test('upload a real map with its labels and watch its words being extracted', {t
   assert.match(await card.textContent(), /labelled/);
   mapId = Number(await card.getAttribute('data-map-id'));
   await screenshot(page, '01-maps');
-});
+}));
 
-test('a corrupt upload gets the server\'s explanation, and nothing is stored', {timeout: 30000}, async () => {
+test('a corrupt upload gets the server\'s explanation, and nothing is stored', {timeout: 30000}, () => reportingFailure('02', page, server, async () => {
   const bad = path.join(tempDir('bad'), 'broken.png');
   fs.writeFileSync(bad, Buffer.concat([Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]), Buffer.alloc(64, 7)]));
   const from = Date.now();
@@ -75,9 +78,9 @@ test('a corrupt upload gets the server\'s explanation, and nothing is stored', {
   allowed.push([from, Date.now(), /status of 4\d\d/]);
   assert.equal((await server.api('/api/maps')).maps.length, 1);
   await alert.locator('button').click();
-});
+}));
 
-test('the session form comes from the declared ranges and shows the server\'s validation', {timeout: 30000}, async () => {
+test('the session form comes from the declared ranges and shows the server\'s validation', {timeout: 30000}, () => reportingFailure('03', page, server, async () => {
   await page.click(`.map-card[data-map-id="${mapId}"]`);
   await page.waitForSelector('form.session-form');
   // Every declared parameter has a field with its range.
@@ -93,9 +96,9 @@ test('the session form comes from the declared ranges and shows the server\'s va
   allowed.push([from, Date.now(), /status of 422/]);
   assert.equal((await server.api('/api/sessions')).sessions.length, 0);
   await screenshot(page, '02-map-and-form');
-});
+}));
 
-test('a session starts and its steps advance on the canvas', {timeout: 60000}, async () => {
+test('a session starts and its steps advance on the canvas', {timeout: 60000}, () => reportingFailure('04', page, server, async () => {
   await page.fill(`#map${mapId}-K`, '6');
   await page.fill(`#map${mapId}-steps`, '30');
   await page.fill(`#map${mapId}-period_ms`, '300');
@@ -119,9 +122,9 @@ test('a session starts and its steps advance on the canvas', {timeout: 60000}, a
   await page.waitForSelector('#hover .bars li');
   await screenshot(page, '03-session-live');
   await page.mouse.move(0, 0);
-});
+}));
 
-test('pause freezes the run; a single step advances it by exactly one', {timeout: 30000}, async () => {
+test('pause freezes the run; a single step advances it by exactly one', {timeout: 30000}, () => reportingFailure('05', page, server, async () => {
   await page.click('button[data-action="pause"]');
   await until(async () => (await stateOf(page)) === 'paused', 'paused');
   await sleep(700);  // a step in flight lands
@@ -140,9 +143,9 @@ test('pause freezes the run; a single step advances it by exactly one', {timeout
   await until(async () => (await stepsDone(page)) === frozen + 2, 'a step from the keyboard');
   await sleep(500);
   assert.equal(await stepsDone(page), frozen + 2);
-});
+}));
 
-test('two pages watching one session see the same steps', {timeout: 60000}, async () => {
+test('two pages watching one session see the same steps', {timeout: 60000}, () => reportingFailure('06', page, server, async () => {
   const second = await browser.context.newPage();
   watchConsole(second, errors);
   await second.goto(page.url());
@@ -167,9 +170,9 @@ test('two pages watching one session see the same steps', {timeout: 60000}, asyn
   assert.deepEqual(paths, [m, m]);
   await screenshot(second, '04-second-viewer');
   await second.close();
-});
+}));
 
-test('at the end: the labelling beside the truth, MI, plots and downloads', {timeout: 120000}, async () => {
+test('at the end: the labelling beside the truth, MI, plots and downloads', {timeout: 120000}, () => reportingFailure('07', page, server, async () => {
   // Faster to the end: the speed control.
   await page.fill('#period', '20');
   await page.click('form.inline button[type="submit"]');
@@ -198,9 +201,9 @@ test('at the end: the labelling beside the truth, MI, plots and downloads', {tim
   const modelFile = path.join(ARTIFACTS, model.suggestedFilename());
   await model.saveAs(modelFile);
   assert.equal(fs.readFileSync(modelFile).subarray(0, 17).toString(), 'curio-topic-model');
-});
+}));
 
-test('four planners compared side by side, live, with a results table', {timeout: 180000}, async () => {
+test('four planners compared side by side, live, with a results table', {timeout: 180000}, () => reportingFailure('08', page, server, async () => {
   await page.goto(`${server.base}/#/maps/${mapId}`);
   await page.waitForSelector('form.session-form');
   await page.fill(`#map${mapId}-steps`, '12');
@@ -224,9 +227,9 @@ test('four planners compared side by side, live, with a results table', {timeout
   assert.deepEqual(planners, ['random-walk', 'stochastic-coverage', 'topic-perplexity', 'word-perplexity']);
   await assertNoBlankCanvases(assert, page, '.chart');
   await screenshot(page, '07-compare-results');
-});
+}));
 
-test('after the server restarts, the page reconnects and the session goes on', {timeout: 120000}, async () => {
+test('after the server restarts, the page reconnects and the session goes on', {timeout: 120000}, () => reportingFailure('09', page, server, async () => {
   const s = await server.api('/api/sessions', {method: 'POST', headers: {'Content-Type': 'application/json'},
     body: JSON.stringify({map_id: mapId, steps: 5000, period_ms: 200, budget: 5000, K: 6})});
   await page.goto(`${server.base}/#/sessions/${s.id}`);
@@ -240,6 +243,7 @@ test('after the server restarts, the page reconnects and the session goes on', {
   await server.start();
   await until(async () => (await page.textContent('#connection')) === 'live', 'the stream to come back', 60000);
   await until(async () => (await stateOf(page)) === 'interrupted', 'the restored session');
+  await until(async () => /server ok/.test(await page.textContent('#server-status')), 'the header to recover', 10000);
   allowed.push([from, Date.now(), /ERR_CONNECTION_REFUSED|WebSocket connection|Failed to load resource/]);
   assert.equal(await stepsDone(page), before);  // replayed to where it was
   await page.click('button[data-action="resume"]');
@@ -247,9 +251,19 @@ test('after the server restarts, the page reconnects and the session goes on', {
   await assertNoBlankCanvases(assert, page, '.map-canvas');
   await screenshot(page, '09-recovered');
   await page.click('button[data-action="stop"]');
-});
+  await until(async () => (await stateOf(page)) === 'finished', 'stopped');
+  // Stopped early, it still gets the results of its path so far.
+  await page.waitForSelector('#results img#labelling', {timeout: 60000});
+  await until(() => page.$$eval('#results img', imgs => imgs.every(i => i.complete && i.naturalWidth > 0)), 'its pictures');
+  // Deleting asks first, then goes back to the map; the session is gone.
+  page.once('dialog', d => d.accept());
+  await page.click('button[data-action="delete"]');
+  await page.waitForURL(new RegExp(`#/maps/${mapId}$`));
+  const left = (await server.api('/api/sessions')).sessions.map(x => x.id);
+  assert.ok(!left.includes(s.id), `session ${s.id} still listed`);
+}));
 
-test('a laptop\'s and a large monitor\'s width, without sideways scrolling', {timeout: 60000}, async () => {
+test('a laptop\'s and a large monitor\'s width, without sideways scrolling', {timeout: 60000}, () => reportingFailure('10', page, server, async () => {
   for (const [name, width, height] of [['laptop', 1280, 800], ['monitor', 2560, 1440], ['narrow', 760, 1000]]) {
     await page.setViewportSize({width, height});
     await page.goto(`${server.base}/#/sessions/${sessionId}`);
@@ -260,7 +274,7 @@ test('a laptop\'s and a large monitor\'s width, without sideways scrolling', {ti
     await assertNoBlankCanvases(assert, page, '.map-canvas');
     await screenshot(page, `10-${name}`);
   }
-});
+}));
 
 test('no console errors beyond the expected ones', () => {
   const unexpected = errors.filter(e => !allowed.some(([from, to, pattern]) => e.at >= from - 1000 && e.at <= to + 1000 && pattern.test(e.text)));

@@ -105,10 +105,35 @@ export async function launch() {
   return {context, profile};
 }
 
-// Every console error and uncaught exception of a page, each with the time it happened.
+// Every console error and uncaught exception of a page, each with the time
+// it happened; every console message and failed response goes to `transcript`
+// too, for the report of a failing test.
+export const transcript = [];
 export function watchConsole(page, sink) {
-  page.on('console', m => { if (m.type() === 'error') sink.push({at: Date.now(), text: m.text(), url: page.url()}); });
-  page.on('pageerror', e => sink.push({at: Date.now(), text: `uncaught: ${e.message}`, url: page.url()}));
+  const note = text => { transcript.push(`${new Date().toISOString()} ${text}`); if (transcript.length > 400) transcript.shift(); };
+  page.on('console', m => {
+    note(`console.${m.type()} ${m.text()}`);
+    if (m.type() === 'error') sink.push({at: Date.now(), text: m.text(), url: page.url()});
+  });
+  page.on('pageerror', e => { note(`uncaught ${e.message}`); sink.push({at: Date.now(), text: `uncaught: ${e.message}`, url: page.url()}); });
+  page.on('response', r => { if (r.status() >= 400) note(`HTTP ${r.status()} ${r.request().method()} ${r.url()}`); });
+  page.on('requestfailed', r => note(`request failed ${r.method()} ${r.url()} ${r.failure()?.errorText}`));
+}
+
+// Runs a test body; if it fails, leaves a screenshot of the page, the page's
+// recent console and failed requests, and the server log's tail beside the artifacts.
+export async function reportingFailure(name, page, server, fn) {
+  try {
+    await fn();
+  } catch (e) {
+    fs.mkdirSync(ARTIFACTS, {recursive: true});
+    await page?.screenshot({path: path.join(ARTIFACTS, `FAILED-${name}.png`), fullPage: true}).catch(() => {});
+    let serverLog = '';
+    try { serverLog = fs.readFileSync(server.log, 'utf8').split('\n').slice(-40).join('\n'); } catch { /* none */ }
+    fs.writeFileSync(path.join(ARTIFACTS, `FAILED-${name}.txt`),
+      `${e.stack || e}\n\n--- page (last ${Math.min(80, transcript.length)})\n${transcript.slice(-80).join('\n')}\n\n--- server log\n${serverLog}\n`);
+    throw e;
+  }
 }
 
 // Pixel statistics of each canvas matching `selector`: blank ones have no spread.

@@ -36,20 +36,22 @@ function route() {
   fill(main, h('h1', {}, 'Not found'), h('p', {}, 'No page at ', h('code', {}, location.hash), '. ', h('a', {href: '#/'}, 'Back to the maps')));
 }
 
-// The header's server indicator: a quiet "ok", a loud "unreachable".
+// The header's server indicator: a quiet "ok" checked every 5 s, a loud
+// "unreachable" checked every second, so recovery shows as soon as it happens.
 async function health() {
   const el = document.getElementById('server-status');
+  let up = false;
   try {
     const r = await api('/api/health');
     el.textContent = `server ok · ${r.maps} map${r.maps === 1 ? '' : 's'}`;
-    el.className = 'server-status ok';
+    up = true;
   } catch {
     el.textContent = 'server unreachable — retrying';
-    el.className = 'server-status down';
   }
+  el.className = `server-status ${up ? 'ok' : 'down'}`;
+  setTimeout(health, up ? 5000 : 1000);
 }
 
 window.addEventListener('hashchange', route);
 route();
 health();
-setInterval(health, 5000);

@@ -28,6 +28,17 @@ export function mountSession(main, idText) {
     title: `${label} (${key})`, onclick: () => act(action)}, label);
   const playB = button('Play', 'resume', 'p'), pauseB = button('Pause', 'pause', 'p');
   const stepB = button('Step', 'step', 's'), stopB = button('Stop', 'stop', 'x');
+  const deleteB = h('button', {type: 'button', class: 'danger', dataset: {action: 'delete'}, onclick: async () => {
+    if (!confirm(`Delete session ${id} and its results? This cannot be undone.`)) return;
+    try {
+      await API.api(`/api/sessions/${id}`, {method: 'DELETE'});
+      stream.close();
+      location.hash = run.session ? `#/maps/${run.session.map_id}` : '#/sessions';
+    } catch (err) {
+      alertError(err.title, err.detail);
+    }
+  }}, 'Delete');
+  const errorOut = h('p', {class: 'form-error', role: 'alert', hidden: true});
   const period = h('input', {type: 'number', id: 'period', min: 1, max: 600000, step: 1, 'aria-label': 'step period in milliseconds'});
   const periodForm = h('form', {class: 'inline', onsubmit: async e => {
     e.preventDefault();
@@ -47,7 +58,7 @@ export function mountSession(main, idText) {
   const chartsBox = h('div', {class: 'charts'});
   const resultsBox = h('section', {id: 'results', 'aria-labelledby': 'results-title'});
   const controls = h('div', {class: 'controls', role: 'toolbar', 'aria-label': 'Session controls'},
-    playB, pauseB, stepB, stopB, periodForm);
+    playB, pauseB, stepB, stopB, periodForm, deleteB);
   const readouts = h('dl', {class: 'readouts'},
     h('dt', {}, 'state'), h('dd', {}, stateBadge),
     h('dt', {}, 'steps'), h('dd', {}, stepsOut),
@@ -55,7 +66,7 @@ export function mountSession(main, idText) {
     h('dt', {}, 'stream'), h('dd', {}, connBadge),
     h('dt', {}, 'lag'), h('dd', {}, lagOut),
     h('dt', {}, 'dropped frames'), h('dd', {}, droppedOut));
-  fill(main, crumbs, title, h('div', {class: 'session-top'}, controls, readouts),
+  fill(main, crumbs, title, h('div', {class: 'session-top'}, controls, readouts), errorOut,
     h('div', {class: 'live'}, mapBox, h('aside', {class: 'side'}, layersBox, h('h2', {}, 'Legend'), legend, h('h2', {}, 'Cell'), hover)),
     chartsBox, resultsBox);
 
@@ -99,6 +110,8 @@ export function mountSession(main, idText) {
     stepB.disabled = !['paused', 'created'].includes(st);
     stopB.disabled = ['finished', 'failed', 'unknown'].includes(st);
     stepsOut.textContent = `${run.stepsDone} / ${run.totalSteps}`;
+    errorOut.hidden = !run.session?.error;
+    errorOut.textContent = run.session?.error ? `The session failed: ${run.session.error}` : '';
     lateOut.textContent = run.session?.late_steps ?? 0;
   }
 
@@ -172,7 +185,7 @@ export function mountSession(main, idText) {
 
   // Between the last step and the "results" frame: labelling the whole map takes a moment.
   function pendingResults() {
-    if (run.state === 'finished' && !run.results)
+    if (run.state === 'finished' && !run.results && run.stepsDone > 0)
       fill(resultsBox, h('p', {role: 'status'}, h('progress', {'aria-label': 'computing results'}),
         ' Labelling the whole map and measuring it…'));
   }
