@@ -93,7 +93,8 @@ export function mountSession(main, idText) {
 
   function onKey(e) {
     if (e.target.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
-    if (e.key === 'p') act(run.state === 'running' ? 'pause' : 'resume');
+    if (e.key === 'p' && !pauseB.disabled) act('pause');
+    else if (e.key === 'p' && !playB.disabled) act('resume');
     else if (e.key === 's' && !stepB.disabled) act('step');
     else if (e.key === 'x' && !stopB.disabled) act('stop');
   }
@@ -233,6 +234,7 @@ export function mountSession(main, idText) {
       if (outcome === 'applied') {
         refreshCharts();
         redraw();
+        if (view?.cursor) showHover(view.cursor);  // the hovered cell's topics as of this step
       }
       return outcome;
     },
