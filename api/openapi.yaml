@@ -149,10 +149,12 @@ paths:
       summary: >
         WebSocket upgrade: the session's stream. Messages are JSON text frames
         {type, session, seq, sent_us, data}: "hello" (data = the session with its path, grid,
-        history (per step: cell, path_word_perplexity, online_vs_truth), seen_perplexity
-        ([col, row, p] of every cell the planner scored) and topic_colours; sent first and after a
+        history (per step: cell, path_word_perplexity, online_vs_truth), seen
+        ([col, row, step, planner's perplexity, word perplexity, topic perplexity] of every cell
+        scored as a candidate, as of the last time) and topic_colours; sent first and after a
         client's {"type":"resync"}), "step" (data = the step: cell, labels, candidates with weights
-        and perplexities, topic weights, path perplexity, online_vs_truth (MI/NMI of the visited
+        and perplexities (the planner's, and word_perplexity (Eq. 7) and topic_perplexity (Eq. 8)
+        whichever the planner), topic weights, path perplexity, online_vs_truth (MI/NMI of the visited
         cells' online labels against the truth, null without labels), topic_colours (K "#rrggbb",
         aligned to the truth's classes)), "state" (data.state), "results" (data = summary.json),
         "dropped" (count of frames this viewer missed), "goodbye" (reason) before the server closes.
@@ -171,7 +173,7 @@ paths:
     get:
       summary: >
         One cell as the session sees it now: its word count, visits, topic counts of its words
-        (null until visited; as of the latest step), and the perplexity the planner last gave it as a
+        (null until visited; as of the latest step), and its perplexities when it was last scored as a
         candidate (null if never a candidate)
       responses:
         "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Cell"}}}}
@@ -278,7 +280,11 @@ components:
         visits: {type: integer}
         label: {type: integer, nullable: true}
         topic_counts: {type: array, items: {type: integer}, nullable: true}
-        seen_perplexity: {type: number, nullable: true}
+        seen:
+          type: object
+          nullable: true
+          description: the cell as it looked when last scored as a candidate (null if never)
+          properties: {step: {type: integer}, planner: {type: number}, word_perplexity: {type: number}, topic_perplexity: {type: number}}
     Session:
       type: object
       properties:

@@ -41,7 +41,7 @@ try {
       path.push([Math.max(0, Math.min(cols - 1, c + d[0])), Math.max(0, Math.min(rows - 1, r + d[1]))]);
     }
     run.applyHello({id: 1, state: 'running', params: {steps: 320}, grid: {cols, rows, cell_px: px}, path,
-      history: [], seen_perplexity: Array.from({length: 1000}, (_, i) => [i % cols, Math.floor(i / cols) % rows, 1 + i % 50]),
+      history: [], seen: Array.from({length: 1000}, (_, i) => [i % cols, Math.floor(i / cols) % rows, 0, 1 + i % 50, 1 + i % 50, 1 + i % 30]),
       topic_colours: Array.from({length: K}, (_, k) => `hsl(${k * 22},70%,50%)`), last_step: {}});
     const frame = new ArrayBuffer(16 + 2 * cols * rows);
     const dv = new DataView(frame);

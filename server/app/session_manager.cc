@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "core/model/model_file.h"
+#include "core/model/perplexity.h"
 #include "core/render/palette.h"
 #include "core/render/run_pictures.h"
 #include "server/app/live_view.h"
@@ -27,6 +28,7 @@ struct SessionManager::Session {
   std::unique_ptr<Exploration> run;
   std::shared_ptr<const GroundTruth> truth;  // the map's labels at the first step, if any
   bool truth_loaded = false;
+  Rng viewer_rng{0x5eedULL};  // topic perplexities for viewers: never the run's own streams
   std::vector<std::pair<std::size_t, TopicWordModel>> checkpoints;  // for MI over the steps
   std::mutex mutex;  // guards everything below, held only briefly
   nlohmann::json request;  // the creation body, with the current period
@@ -42,7 +44,13 @@ struct SessionManager::Session {
   // What a viewer joining late needs to draw the run so far (see LiveView).
   nlohmann::json history = nlohmann::json::array();  // per step: perplexity, online MI
   std::unordered_map<CellId, std::vector<std::uint32_t>> cell_topics;
-  std::unordered_map<CellId, double> seen_perplexity;  // latest planner perplexity of each candidate
+  // Every cell scored as a candidate, as it looked then: the planner's own
+  // perplexity and both of the paper's (Eq. 7, Eq. 8), whichever the planner.
+  struct Seen {
+    std::size_t step = 0;
+    double planner = 0, word = 0, topic = 0;
+  };
+  std::unordered_map<CellId, Seen> seen;
   std::vector<std::string> topic_colours;
   bool has_truth = false;
   bool results_ready = false;  // summary.json and the rest are written
@@ -277,6 +285,16 @@ void SessionManager::absorb_step(Session& s, nlohmann::json& frame) {
     s.checkpoints.emplace_back(s.run->records().size(), s.run->model().topic_word_model());
   frame["online_vs_truth"] = agreement_json(view.online_vs_truth);
   frame["topic_colours"] = view.topic_colours;
+  // Both perplexities of each candidate, so viewers can compare what any planner saw.
+  const std::vector<double> path_topics = path_topic_distribution(s.run->model());
+  std::vector<Session::Seen> seen;
+  for (std::size_t i = 0; i < record.candidates.size(); ++i) {
+    const CellId c = record.candidates[i].cell;
+    seen.push_back({record.step, record.candidates[i].perplexity, word_perplexity(s.run->model(), c, path_topics),
+                    topic_perplexity(s.run->model(), c, path_topics, s.viewer_rng)});
+    frame["candidates"][i]["word_perplexity"] = seen.back().word;
+    frame["candidates"][i]["topic_perplexity"] = seen.back().topic;
+  }
   std::lock_guard<std::mutex> lock(s.mutex);
   s.has_truth = s.truth != nullptr;
   s.last_step = frame;
@@ -284,7 +302,7 @@ void SessionManager::absorb_step(Session& s, nlohmann::json& frame) {
   s.label_grid = std::move(view.label_grid);
   s.cell_topics = std::move(view.cell_topics);
   s.topic_colours = std::move(view.topic_colours);
-  for (const auto& c : record.candidates) s.seen_perplexity[c.cell] = c.perplexity;
+  for (std::size_t i = 0; i < seen.size(); ++i) s.seen[record.candidates[i].cell] = seen[i];
   s.history.push_back({{"step", record.step}, {"cell", frame["cell"]},
                        {"path_word_perplexity", record.path_word_perplexity},
                        {"online_vs_truth", frame["online_vs_truth"]}});
@@ -511,11 +529,11 @@ std::string SessionManager::snapshot_json(std::int64_t id) {
                {"cell_px", s->words->grid().cell_px()}};
   j["history"] = s->history;
   nlohmann::json seen = nlohmann::json::array();
-  for (const auto& [cell, p] : s->seen_perplexity) {
+  for (const auto& [cell, p] : s->seen) {
     const CellCoord at = s->words->grid().coord(cell);
-    seen.push_back({at.col, at.row, p});
+    seen.push_back({at.col, at.row, p.step, p.planner, p.word, p.topic});
   }
-  j["seen_perplexity"] = std::move(seen);
+  j["seen"] = std::move(seen);
   j["topic_colours"] = s->topic_colours;
   return j.dump();
 }
@@ -547,8 +565,11 @@ nlohmann::json SessionManager::cell_json(Session& s, int col, int row) {
   nlohmann::json j = {{"cell", {col, row}}, {"words", s.words->count(c)}};
   std::lock_guard<std::mutex> lock(s.mutex);
   j["visits"] = std::count(s.path.begin(), s.path.end(), c);
-  const auto seen = s.seen_perplexity.find(c);
-  j["seen_perplexity"] = seen == s.seen_perplexity.end() ? nlohmann::json(nullptr) : nlohmann::json(seen->second);
+  const auto seen = s.seen.find(c);
+  j["seen"] = seen == s.seen.end()
+                  ? nlohmann::json(nullptr)
+                  : nlohmann::json{{"step", seen->second.step}, {"planner", seen->second.planner},
+                                   {"word_perplexity", seen->second.word}, {"topic_perplexity", seen->second.topic}};
   const auto topics = s.cell_topics.find(c);
   if (topics == s.cell_topics.end()) {
     j["topic_counts"] = nullptr;

@@ -283,7 +283,16 @@ TEST_F(SessionsTest, StepFramesCarryOnlineAgreementAndAlignedColours) {
     EXPECT_EQ(snapshot["history"][i]["path_word_perplexity"], f[i]["path_word_perplexity"]);
   }
   EXPECT_EQ(snapshot["topic_colours"], f.back()["topic_colours"]);
-  EXPECT_FALSE(snapshot["seen_perplexity"].empty());
+  ASSERT_FALSE(snapshot["seen"].empty());
+  for (const auto& seen : snapshot["seen"]) {
+    ASSERT_EQ(seen.size(), 6u);  // col, row, step, planner's, word and topic perplexity
+    EXPECT_GE(seen[4].get<double>(), 1.0);
+    EXPECT_GE(seen[5].get<double>(), 1.0);
+  }
+  for (const auto& c : f.back()["candidates"]) {
+    EXPECT_GE(c["word_perplexity"].get<double>(), 1.0);
+    EXPECT_GE(c["topic_perplexity"].get<double>(), 1.0);
+  }
   EXPECT_TRUE(snapshot["has_truth"].get<bool>());
 }
 
@@ -298,6 +307,14 @@ TEST_F(SessionsTest, CellQueriesGiveTopicCountsOfVisitedCells) {
   for (const auto& n : visited["topic_counts"]) total += n.get<int>();
   EXPECT_EQ(total, visited["words"].get<int>());  // every word of the cell has a label
   EXPECT_GE(visited["visits"].get<int>(), 1);
+  // The last step's candidates were scored: they carry the perplexities seen then.
+  const auto last = get(id)["last_step"];
+  const auto candidate = last["candidates"][0]["cell"];
+  const auto scored = body_json(call(http::verb::get, base + std::to_string(candidate[0].get<int>()) + "/" +
+                                                          std::to_string(candidate[1].get<int>())));
+  ASSERT_TRUE(scored["seen"].is_object()) << scored.dump();
+  EXPECT_EQ(scored["seen"]["step"], last["step"]);
+  EXPECT_EQ(scored["seen"]["word_perplexity"], last["candidates"][0]["word_perplexity"]);
   const auto path = nlohmann::json::parse(sessions_->snapshot_json(id))["path"];
   int unvisited_col = -1, unvisited_row = -1;
   for (int c = 0; c < 8 && unvisited_col < 0; ++c)

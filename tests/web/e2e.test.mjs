@@ -120,8 +120,16 @@ test('a session starts and its steps advance on the canvas', {timeout: 60000}, (
   const cols = 32;
   await page.mouse.move(box.x + (robot[0] + 0.5) * box.width / cols, box.y + (robot[1] + 0.5) * box.height / cols);
   await page.waitForSelector('#hover .bars li');
+  // A candidate of the last step shows both perplexities; the heat map can show either.
+  const candidate = (await server.api(`/api/sessions/${sessionId}`)).last_step.candidates[0].cell;
+  await page.mouse.move(box.x + (candidate[0] + 0.5) * box.width / cols, box.y + (candidate[1] + 0.5) * box.height / cols);
+  await until(async () => /word perplexity[\d.]+topic perplexity[\d.]+/.test(await page.textContent('#hover')), 'the perplexities');
+  await page.check('#layer-heat');
+  await page.selectOption('#heat-kind', 'topic');
+  await assertNoBlankCanvases(assert, page, '.map-canvas');
   await screenshot(page, '03-session-live');
   await page.mouse.move(0, 0);
+  await page.uncheck('#layer-heat');  // back to the defaults, which a second page will have
 }));
 
 test('pause freezes the run; a single step advances it by exactly one', {timeout: 30000}, () => reportingFailure('05', page, server, async () => {

@@ -19,7 +19,7 @@ function gridFrame(session, steps, cols, rows, labels) {
 const hello = (path = [[0, 0]]) => ({
   id: 7, state: 'running', params: {steps: 10, planner: 'random-walk'}, grid: {cols: 3, rows: 2, cell_px: 16},
   path, history: path.map((cell, step) => ({step, cell, path_word_perplexity: 2 + step, online_vs_truth: null})),
-  seen_perplexity: [[1, 0, 5.5]], topic_colours: ['#ff0000', '#00ff00'], last_step: {},
+  seen: [[1, 0, 0, 5.5, 3.5, 2.5]], topic_colours: ['#ff0000', '#00ff00'], last_step: {},
 });
 const step = (n, cell, candidates = []) => ({step: n, cell, next: [0, 0], candidates, path_word_perplexity: 3,
   online_vs_truth: {mi_bits: 0.5, nmi: 0.4}, topic_colours: ['#111111', '#222222']});
@@ -39,7 +39,7 @@ test('a hello replaces what the viewer knew', () => {
   run.applyHello(hello([[0, 0], [1, 0]]));
   assert.equal(run.stepsDone, 2);
   assert.equal(run.history.length, 2);
-  assert.equal(run.seenPerplexity.get(1), 5.5);
+  assert.deepEqual(run.seen.get(1), {step: 0, planner: 5.5, word: 3.5, topic: 2.5});
   assert.equal(run.lastStep, null);  // an empty last_step means none
   assert.deepEqual(run.robot(), [1, 0]);
   run.applyHello(hello([[2, 1]]));
@@ -54,10 +54,10 @@ test('steps apply in order; repeats are ignored and gaps reported', () => {
   assert.equal(run.applyStep(step(0, [0, 0])), 'duplicate');  // already in the snapshot
   assert.equal(run.applyStep(step(2, [2, 0])), 'gap');
   assert.equal(run.stepsDone, 1);
-  assert.equal(run.applyStep(step(1, [1, 0], [{cell: [2, 1], weight: 1, perplexity: 9}])), 'applied');
+  assert.equal(run.applyStep(step(1, [1, 0], [{cell: [2, 1], weight: 1, perplexity: 9, word_perplexity: 7, topic_perplexity: 4}])), 'applied');
   assert.equal(run.stepsDone, 2);
   assert.equal(run.session.steps_done, 2);
-  assert.equal(run.seenPerplexity.get(run.index(2, 1)), 9);
+  assert.deepEqual(run.seen.get(run.index(2, 1)), {step: 1, planner: 9, word: 7, topic: 4});
   assert.deepEqual(run.topicColours, ['#111111', '#222222']);
   assert.deepEqual(run.history.at(-1).online_vs_truth, {mi_bits: 0.5, nmi: 0.4});
 });

@@ -38,7 +38,9 @@ function route() {
 
 // The header's server indicator: a quiet "ok" checked every 5 s, a loud
 // "unreachable" checked every second, so recovery shows as soon as it happens.
+let healthTimer = 0;
 async function health() {
+  clearTimeout(healthTimer);
   const el = document.getElementById('server-status');
   let up = false;
   try {
@@ -49,9 +51,9 @@ async function health() {
     el.textContent = 'server unreachable — retrying';
   }
   el.className = `server-status ${up ? 'ok' : 'down'}`;
-  setTimeout(health, up ? 5000 : 1000);
+  healthTimer = setTimeout(health, up ? 5000 : 1000);
 }
 
-window.addEventListener('hashchange', route);
+window.addEventListener('hashchange', () => { route(); health(); });
 route();
 health();

@@ -38,6 +38,7 @@ export class MapView extends CanvasWidget {
     this.layers = Object.fromEntries(LAYERS.map(l => [l.key, {on: l.on !== false, alpha: l.alpha}]));
     if (compact) this.layers.candidates.on = false;
     this.run = null;
+    this.heatKind = 'word';  // which perplexity the heat map shows: 'word', 'topic' or 'planner'
     this.cursor = null;  // the highlighted cell [col, row]
     this.onPick = null;  // (cell or null) → void
     // The whole map stays in view: on a tall monitor a square map would otherwise outgrow the screen.
@@ -150,15 +151,22 @@ export class MapView extends CanvasWidget {
     }
   }
 
+  setHeatKind(kind) {
+    this.heatKind = kind;
+    this.invalidate();
+  }
+
   drawHeat(ctx) {
     const run = this.run;
-    const values = [...run.seenPerplexity.values()].filter(Number.isFinite);
+    const value = s => s[this.heatKind];
+    const values = [...run.seen.values()].map(value).filter(Number.isFinite);
     if (!values.length) return;
     // Log scale: perplexities span orders of magnitude between known and new terrain.
     const lo = Math.log(Math.max(1e-9, Math.min(...values))), hi = Math.log(Math.max(1e-9, Math.max(...values)));
     ctx.globalAlpha = this.layers.heat.alpha;
     const {cols} = run.grid;
-    for (const [i, p] of run.seenPerplexity) {
+    for (const [i, seen] of run.seen) {
+      const p = value(seen);
       if (!Number.isFinite(p)) continue;
       ctx.fillStyle = heatColour(hi > lo ? (Math.log(Math.max(1e-9, p)) - lo) / (hi - lo) : 1);
       ctx.fillRect(...this.cellRect(i % cols, Math.floor(i / cols)));

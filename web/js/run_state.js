@@ -26,7 +26,7 @@ export class RunState {
     this.grid = null;         // {cols, rows, cell_px}
     this.path = [];           // [col, row] of each step's cell
     this.history = [];        // per step: {step, cell, path_word_perplexity, online_vs_truth}
-    this.seenPerplexity = new Map();  // cell index → latest planner perplexity
+    this.seen = new Map();    // cell index → {step, planner, word, topic}: perplexities when last a candidate
     this.topicColours = [];
     this.lastStep = null;
     this.labels = null;       // Uint16Array of online labels (NOT_VISITED where unvisited)
@@ -45,8 +45,9 @@ export class RunState {
     this.grid = snapshot.grid;
     this.path = snapshot.path.map(c => [c[0], c[1]]);
     this.history = snapshot.history ? [...snapshot.history] : [];
-    this.seenPerplexity = new Map();
-    for (const [c, r, p] of snapshot.seen_perplexity || []) this.seenPerplexity.set(this.index(c, r), p);
+    this.seen = new Map();
+    for (const [c, r, step, planner, word, topic] of snapshot.seen || [])
+      this.seen.set(this.index(c, r), {step, planner, word, topic});
     this.topicColours = snapshot.topic_colours || [];
     this.lastStep = snapshot.last_step && Object.keys(snapshot.last_step).length ? snapshot.last_step : null;
     if (this.labels && this.labels.length !== this.grid.cols * this.grid.rows) this.labels = null;
@@ -60,7 +61,9 @@ export class RunState {
     this.path.push([step.cell[0], step.cell[1]]);
     this.history.push({step: step.step, cell: step.cell, path_word_perplexity: step.path_word_perplexity,
                        online_vs_truth: step.online_vs_truth ?? null});
-    for (const c of step.candidates || []) this.seenPerplexity.set(this.index(c.cell[0], c.cell[1]), c.perplexity);
+    for (const c of step.candidates || [])
+      this.seen.set(this.index(c.cell[0], c.cell[1]),
+        {step: step.step, planner: c.perplexity, word: c.word_perplexity, topic: c.topic_perplexity});
     if (step.topic_colours) this.topicColours = step.topic_colours;
     this.lastStep = step;
     if (this.session) this.session.steps_done = this.path.length;

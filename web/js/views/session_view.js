@@ -80,6 +80,11 @@ export function mountSession(main, idText) {
       'aria-label': `${layer.name} opacity`, oninput: () => view?.setLayer(layer.key, {alpha: Number(fade.value)})});
     layersBox.append(h('div', {class: 'layer'}, check, h('label', {for: `layer-${layer.key}`}, layer.name), fade));
   }
+  const heatKind = h('select', {id: 'heat-kind', onchange: () => view?.setHeatKind(heatKind.value)},
+    h('option', {value: 'word'}, 'word perplexity (Eq. 7)'),
+    h('option', {value: 'topic'}, 'topic perplexity (Eq. 8)'),
+    h('option', {value: 'planner'}, 'the planner\'s own score'));
+  layersBox.append(h('div', {class: 'layer-option'}, h('label', {for: 'heat-kind'}, 'Heat map shows'), heatKind));
 
   async function act(action) {
     try {
@@ -155,7 +160,14 @@ export function mountSession(main, idText) {
       ? info.topic_counts.map((n, k) => [k, n]).filter(([, n]) => n > 0).sort((a, b) => b[1] - a[1]) : [];
     fill(hover,
       h('p', {}, h('strong', {}, `cell (${info.cell[0]}, ${info.cell[1]})`), ` · ${info.words} words · visited ${info.visits}×`),
-      h('p', {}, 'perplexity the planner saw: ', h('strong', {}, info.seen_perplexity === null ? 'never a candidate' : fmt(info.seen_perplexity, 4))),
+      info.seen
+        ? h('dl', {class: 'facts', 'aria-label': 'perplexities'},
+          h('dt', {}, 'word perplexity'), h('dd', {}, fmt(info.seen.word_perplexity, 4)),
+          h('dt', {}, 'topic perplexity'), h('dd', {}, fmt(info.seen.topic_perplexity, 4)),
+          h('dt', {}, 'planner\'s score'), h('dd', {}, fmt(info.seen.planner, 4)),
+          h('dt', {}, 'as of'), h('dd', {}, `step ${info.seen.step + 1}, when last a candidate`))
+        : h('p', {class: 'muted'}, 'Never a candidate: no perplexities yet.'),
+      ranked.length ? h('p', {class: 'muted'}, 'Topics of its words in the online model:') : null,
       ranked.length
         ? h('ul', {class: 'bars', 'aria-label': 'topic distribution'}, ranked.map(([k, n]) => h('li', {},
           h('span', {class: 'bar-label'}, `topic ${k}`),
@@ -169,6 +181,7 @@ export function mountSession(main, idText) {
     view = new MapView(mapBox, {mapWidth: map.width, mapHeight: map.height, imageUrl: `/api/maps/${map.id}/preview`,
       label: `Map ${map.name} with the run drawn over it`});
     view.onPick = showHover;
+    view.setHeatKind(heatKind.value);
     view.setRun(run);
   }
 
