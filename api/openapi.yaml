@@ -228,7 +228,10 @@ components:
         detail: {type: string}
     Health:
       type: object
-      properties: {status: {type: string, enum: [ok]}, maps: {type: integer}}
+      properties:
+        status: {type: string, enum: [ok]}
+        maps: {type: integer}
+        sessions_restored: {type: boolean, description: "false while stored sessions are still being rebuilt after a start (a missing session may yet appear)"}
     Planners:
       type: object
       properties:

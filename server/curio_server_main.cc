@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
     if (demo) add_demo_maps(store, maps, demo_data);
     // Sessions come back once their maps' words are extracted; a thread of its
     // own, because waiting on the pool from inside the pool could deadlock it.
+    maps.add_health_field("sessions_restored", [&sessions] { return sessions.restored(); });
     std::thread restorer([&] {
       maps.wait_idle();
       sessions.restore();

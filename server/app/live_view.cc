@@ -48,7 +48,11 @@ LiveView make_live_view(std::int64_t session, const Exploration& run, const Grou
     const LabelAgreement a = compare_labellings(std::span<const std::uint16_t>(online),
                                                 std::span<const std::uint16_t>(truth->cell_class));
     if (a.items > 0) view.online_vs_truth = Agreement{a.mutual_information, a.nmi};
-    colour_of_topic = align_topics(online, K, truth->cell_class, truth->num_classes);
+    // The matching is cubic in max(K, classes): every step can afford it for
+    // terrain-sized label sets, not for a label image with thousands of values.
+    constexpr int kMaxAlignedLabels = 256;
+    if (std::max(K, truth->num_classes) <= kMaxAlignedLabels)
+      colour_of_topic = align_topics(online, K, truth->cell_class, truth->num_classes);
   }
   for (int k = 0; k < K; ++k) view.topic_colours.push_back(hex(label_colour(aligned_colour_index(k, colour_of_topic))));
   return view;

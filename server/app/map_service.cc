@@ -92,6 +92,11 @@ std::shared_ptr<const CellWords> MapService::words(std::int64_t id, int cell_px)
   return regrouped;
 }
 
+bool MapService::has_labels(std::int64_t id) {
+  const auto r = store_.get(id);
+  return r && r->has_labels;
+}
+
 std::optional<GroundTruth> MapService::ground_truth(std::int64_t id, const CellWords& w) {
   const auto r = store_.get(id);
   if (!r || !r->has_labels) return std::nullopt;
@@ -182,7 +187,9 @@ std::string MapService::metrics_text() {
 
 void MapService::register_routes(Router& router) {
   router.add(http::verb::get, "/api/health", [this](const Request&, const RouteMatch&) {
-    return json_response(http::status::ok, {{"status", "ok"}, {"maps", store_.list().size()}});
+    nlohmann::json health = {{"status", "ok"}, {"maps", store_.list().size()}};
+    for (const auto& [name, value] : health_fields_) health[name] = value();
+    return json_response(http::status::ok, health);
   });
   router.add(http::verb::get, "/api/metrics", [this](const Request&, const RouteMatch&) {
     return bytes_response(http::status::ok, metrics_text(), "text/plain; version=0.0.4");

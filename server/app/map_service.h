@@ -49,6 +49,8 @@ class MapService {
   // The map's words once extracted (shared, read-only), else nullptr; grouped
   // into cells of cell_px (0: the service's default), regrouped once per size.
   std::shared_ptr<const CellWords> words(std::int64_t id, int cell_px = 0);
+  // Whether the map has a ground-truth label image (a store lookup, no decoding).
+  bool has_labels(std::int64_t id);
   // The map's ground truth at these words, if it has a label image (else nullopt).
   std::optional<GroundTruth> ground_truth(std::int64_t id, const CellWords& words);
   // The uploaded image as 8-bit BGR (for pictures of results).
@@ -56,6 +58,10 @@ class MapService {
   ServiceMetrics& metrics() { return metrics_; }
   // More Prometheus lines for /api/metrics (the sessions' figures).
   void add_metrics_source(std::function<std::string()> source) { metrics_sources_.push_back(std::move(source)); }
+  // More fields for /api/health (e.g. whether stored sessions are back after a restart).
+  void add_health_field(std::string name, std::function<nlohmann::json()> value) {
+    health_fields_.emplace_back(std::move(name), std::move(value));
+  }
 
  private:
   void extract(std::int64_t id);
@@ -71,6 +77,7 @@ class MapService {
   std::map<std::pair<std::int64_t, int>, std::shared_ptr<const CellWords>> words_;
   std::atomic<int> pending_{0};
   std::vector<std::function<std::string()>> metrics_sources_;
+  std::vector<std::pair<std::string, std::function<nlohmann::json()>>> health_fields_;
 };
 
 }  // namespace curio::server

@@ -54,6 +54,7 @@ struct SessionManager::Session {
   std::vector<std::string> topic_colours;
   bool has_truth = false;
   bool results_ready = false;  // summary.json and the rest are written
+  bool deleted = false;        // forgotten: no results may be written for it
 };
 
 namespace {
@@ -194,7 +195,10 @@ void SessionManager::persist(Session& s) {
 }
 
 void SessionManager::restore() {
-  if (!store_) return;
+  if (!store_) {
+    restored_ = true;
+    return;
+  }
   for (const SessionRecord& r : store_->list()) {
     const auto request_body = nlohmann::json::parse(r.request_json, nullptr, false);
     auto words = maps_.words(r.map_id, request_body.is_object() ? request_body.value("cell_px", 0) : 0);
@@ -206,13 +210,18 @@ void SessionManager::restore() {
     try {
       const auto request = nlohmann::json::parse(r.request_json);
       auto s = std::make_shared<Session>(io_, r.id, r.map_id, session_params(request, words->grid()), words, request);
+      // The live view (online labels, MI, colours) costs a pass over the visited
+      // words: replayed steps get it only near the end, so a long run restores
+      // in time linear in its length (earlier steps' online MI stays unknown).
+      constexpr std::int64_t kReplayedLiveSteps = 5000;
       for (std::int64_t i = 0; i < r.steps_done && !s->run->finished(); ++i) {
         nlohmann::json frame = step_json(s->run->step(), words->grid());
-        absorb_step(*s, frame);
+        absorb_step(*s, frame, i + kReplayedLiveSteps >= r.steps_done);
       }
       s->steps_done = s->run->records().size();
       s->state = state;
       s->results_ready = !limits_.results_dir.empty() && std::filesystem::exists(results_path(s->id, "summary.json"));
+      if (s->results_ready || state == "failed") s->checkpoints.clear();  // nothing will evaluate them
       s->error = r.error;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -226,6 +235,12 @@ void SessionManager::restore() {
       store_->update(r.id, "failed", r.steps_done, "could not be restored: " + p.detail);
     }
   }
+  restored_ = true;
+}
+
+bool SessionManager::exists(std::int64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return sessions_.count(id) != 0;
 }
 
 SessionManager::~SessionManager() { shutdown(); }
@@ -269,18 +284,19 @@ void SessionManager::schedule(const std::shared_ptr<Session>& s, std::chrono::st
     std::lock_guard<std::mutex> lock(s->mutex);
     if (s->state != "running" || s->in_flight) return;
     s->in_flight = true;
-    boost::asio::post(workers_, [this, s] { run_step(s, false); });
+    boost::asio::post(workers_, [this, s] { run_step(s); });
   });
 }
 
-void SessionManager::absorb_step(Session& s, nlohmann::json& frame) {
+void SessionManager::absorb_step(Session& s, nlohmann::json& frame, bool live) {
   // On the thread that took the step (it owns s.run).
   const StepRecord& record = s.run->records().back();
   if (!s.truth_loaded) {
     s.truth = load_truth(maps_, s.map_id, *s.words);
     s.truth_loaded = true;
   }
-  LiveView view = make_live_view(s.id, *s.run, s.truth.get());
+  LiveView view;
+  if (live) view = make_live_view(s.id, *s.run, s.truth.get());
   if (is_checkpoint(s.run->records().size(), s.params.steps))
     s.checkpoints.emplace_back(s.run->records().size(), s.run->model().topic_word_model());
   frame["online_vs_truth"] = agreement_json(view.online_vs_truth);
@@ -299,16 +315,18 @@ void SessionManager::absorb_step(Session& s, nlohmann::json& frame) {
   s.has_truth = s.truth != nullptr;
   s.last_step = frame;
   s.path.push_back(record.cell);
-  s.label_grid = std::move(view.label_grid);
-  s.cell_topics = std::move(view.cell_topics);
-  s.topic_colours = std::move(view.topic_colours);
+  if (live) {
+    s.label_grid = std::move(view.label_grid);
+    s.cell_topics = std::move(view.cell_topics);
+    s.topic_colours = std::move(view.topic_colours);
+  }
   for (std::size_t i = 0; i < seen.size(); ++i) s.seen[record.candidates[i].cell] = seen[i];
   s.history.push_back({{"step", record.step}, {"cell", frame["cell"]},
                        {"path_word_perplexity", record.path_word_perplexity},
                        {"online_vs_truth", frame["online_vs_truth"]}});
 }
 
-void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
+void SessionManager::run_step(const std::shared_ptr<Session>& s) {
   // The caller set in_flight, so this thread owns s->run until it clears it.
   nlohmann::json frame;
   std::string failure;
@@ -347,7 +365,7 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
       s->error = failure;
     } else if (finished) {
       s->state = "finished";
-    } else if (!single && s->state == "running") {
+    } else if (s->state == "running") {  // (a single step resumed while in flight goes on too)
       // Steps start a period apart (in wall-clock mode refinement itself fills
       // the period); a step that overran is counted late and the next starts
       // at once — none is skipped.
@@ -367,7 +385,7 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s, bool single) {
   bool stopped = false;
   {
     std::lock_guard<std::mutex> lock(s->mutex);
-    stopped = s->state == "finished";  // stopped while this step ran
+    stopped = s->state == "finished";  // stopped (or deleted) while this step ran
   }
   if ((finished || stopped) && failure.empty()) start_results(s);
 }
@@ -377,7 +395,7 @@ void SessionManager::start_results(const std::shared_ptr<Session>& s) {
   // its results are those of the path so far.
   if (limits_.results_dir.empty()) return;
   std::lock_guard<std::mutex> lock(s->mutex);
-  if (s->in_flight || s->results_ready || s->steps_done == 0) return;
+  if (s->in_flight || s->results_ready || s->deleted || s->steps_done == 0) return;
   s->in_flight = true;  // results hold the run too
   boost::asio::post(workers_, [this, s] { compute_results(s); });
 }
@@ -448,13 +466,23 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
                   render_labelling(s->words->grid(), truth->cell_class, identity, "ground truth", classes));
     }
     cv::imwrite((dir / "path.png").string(), render_path(maps_.image(s->map_id), *s->run, eval.colour_of_topic));
+    {
+      std::lock_guard<std::mutex> lock(s->mutex);
+      if (s->deleted) throw std::runtime_error("the session was deleted");  // (its files go below)
+    }
     // Last, atomically: its presence says the results are complete.
     std::ofstream((dir / "summary.json.tmp")) << summary.dump(2) << '\n';
     std::filesystem::rename(dir / "summary.json.tmp", dir / "summary.json");
   } catch (const std::exception& e) {
     summary = {{"error", std::string("results could not be computed: ") + e.what()}};
-    std::filesystem::create_directories(results_path(s->id, ""));
-    std::ofstream(results_path(s->id, "summary.json")) << summary.dump(2) << '\n';
+    std::lock_guard<std::mutex> lock(s->mutex);
+    std::error_code ec;
+    if (s->deleted) {
+      std::filesystem::remove_all(results_path(s->id, ""), ec);  // deleted meanwhile: leave nothing behind
+    } else {
+      std::filesystem::create_directories(results_path(s->id, ""), ec);
+      std::ofstream(results_path(s->id, "summary.json")) << summary.dump(2) << '\n';
+    }
   }
   {
     std::lock_guard<std::mutex> lock(s->mutex);
@@ -466,12 +494,13 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
 
 void SessionManager::publish_state(Session& s) {
   if (!hub_) return;
-  std::string state;
+  std::string state, error;
   {
     std::lock_guard<std::mutex> lock(s.mutex);
     state = s.state;
+    error = s.error;
   }
-  hub_->publish(s.id, "state", nlohmann::json{{"state", state}}.dump());
+  hub_->publish(s.id, "state", nlohmann::json{{"state", state}, {"error", error}}.dump());
 }
 
 std::string SessionManager::metrics_text() {
@@ -593,6 +622,7 @@ nlohmann::json SessionManager::create(const nlohmann::json& body) {
                           " does not exist or its words are not extracted yet: check GET /api/maps/" +
                           std::to_string(map_id)};
   const ExplorationParams p = session_params(body, words->grid());
+  const bool has_labels = maps_.has_labels(map_id);
   if (p.steps > limits_.max_steps) invalid("'steps' must be at most " + std::to_string(limits_.max_steps));
   std::shared_ptr<Session> s;
   {
@@ -603,6 +633,7 @@ nlohmann::json SessionManager::create(const nlohmann::json& body) {
                             " sessions, its limit: delete finished ones first"};
     const std::int64_t id = store_ ? store_->insert(map_id, body.dump(), "created") : next_id_++;
     s = std::make_shared<Session>(io_, id, map_id, p, words, body);
+    s->has_truth = has_labels;  // viewers joining before the first step know what to expect
     sessions_[s->id] = s;
   }
   if (field<bool>(body, "autostart", true)) {
@@ -713,7 +744,7 @@ void SessionManager::register_routes(Router& router) {
         if (state != "paused" && state != "created") refuse("single steps are for paused or created sessions");
         if (s->in_flight) refuse("a step is already running");
         s->in_flight = true;
-        boost::asio::post(workers_, [this, s] { run_step(s, true); });
+        boost::asio::post(workers_, [this, s] { run_step(s); });
       } else if (action == "stop") {
         if (state == "finished" || state == "failed") refuse("the session has already ended");
         s->state = "finished";
@@ -779,6 +810,7 @@ void SessionManager::register_routes(Router& router) {
     {
       std::lock_guard<std::mutex> lock(s->mutex);
       s->state = "finished";
+      s->deleted = true;  // results being computed remove what they wrote (compute_results)
       s->timer.cancel();
     }
     {

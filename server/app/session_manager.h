@@ -64,6 +64,9 @@ class SessionManager {
   std::string label_grid(std::int64_t id);
   // The session as JSON with its path so far, for a viewer's hello; "" if unknown.
   std::string snapshot_json(std::int64_t id);
+  bool exists(std::int64_t id);
+  // Whether restore() has run: until then a stored session may still be missing.
+  bool restored() const { return restored_; }
 
   struct Session;
 
@@ -71,10 +74,11 @@ class SessionManager {
   nlohmann::json create(const nlohmann::json& body);
   std::shared_ptr<Session> find(std::int64_t id);
   void schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay);
-  void run_step(const std::shared_ptr<Session>& s, bool single);
+  // One step on the worker pool; schedules the next while the session is running.
+  void run_step(const std::shared_ptr<Session>& s);
   // Keeps what viewers need of the step just taken (LiveView, history) and adds
   // its online agreement and colours to the step's frame.
-  void absorb_step(Session& s, nlohmann::json& frame);
+  void absorb_step(Session& s, nlohmann::json& frame, bool live = true);
   void set_period(const std::shared_ptr<Session>& s, const nlohmann::json& body);
   nlohmann::json cell_json(Session& s, int col, int row);
   nlohmann::json parameter_specs() const;
@@ -95,6 +99,7 @@ class SessionManager {
   std::map<std::int64_t, std::shared_ptr<Session>> sessions_;
   std::int64_t next_id_ = 1;
   std::atomic<std::uint64_t> steps_total_{0}, late_total_{0};
+  std::atomic<bool> restored_{false};
 };
 
 // Parameters of a new session from its JSON body; throws HttpProblem (422)

@@ -22,7 +22,7 @@ UpgradeHandler make_stream_endpoint(SessionManager& sessions, StreamHub& hub, st
     } catch (const std::exception&) {
       return false;
     }
-    if (sessions.snapshot_json(id).empty()) return false;
+    if (!sessions.exists(id)) return false;
     // Same-origin only: an Origin, when a browser sends one, must name this host.
     const auto origin = req[http::field::origin];
     if (!origin.empty()) {

@@ -182,7 +182,9 @@ TEST_F(SessionsTest, RestartKeepsSessionsAndResumesThemFromTheirLastState) {
   router_ = Router();
   maps_->register_routes(router_);
   sessions_->register_routes(router_);
+  EXPECT_FALSE(sessions_->restored());
   sessions_->restore();
+  EXPECT_TRUE(sessions_->restored());
 
   const auto after = get(paused);
   EXPECT_EQ(after["state"], "paused");
@@ -251,6 +253,25 @@ TEST_F(SessionsTest, StoppingEarlyGivesTheResultsOfThePathSoFar) {
   EXPECT_FALSE(get(idle)["results_ready"].get<bool>());
   EXPECT_EQ(call(http::verb::get, "/api/sessions/" + std::to_string(idle) + "/results/summary.json").result(),
             http::status::conflict);
+}
+
+TEST_F(SessionsTest, ResumingDuringASingleStepKeepsTheSessionGoing) {
+  const int id = create({{"steps", 1000}, {"budget", 2000000}, {"period_ms", 1}, {"autostart", false}})["id"];
+  const std::string self = "/api/sessions/" + std::to_string(id);
+  ASSERT_EQ(call(http::verb::post, self + "/step").result(), http::status::accepted);
+  ASSERT_EQ(call(http::verb::post, self + "/resume").result(), http::status::accepted);  // the step is still running
+  wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 3; });
+  EXPECT_EQ(get(id)["state"], "running");
+}
+
+TEST_F(SessionsTest, DeletingWhileResultsAreComputedLeavesNothingBehind) {
+  const int id = create({{"steps", 3}, {"budget", 2000}, {"period_ms", 1}})["id"];
+  wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
+  ASSERT_EQ(call(http::verb::delete_, "/api/sessions/" + std::to_string(id)).result(), http::status::no_content);
+  const auto dir = std::filesystem::path(limits_.results_dir) / std::to_string(id);
+  for (int i = 0; i < 400 && std::filesystem::exists(dir); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // any results still being written
+  EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
 TEST_F(SessionsTest, CellSizeIsPerSession) {
