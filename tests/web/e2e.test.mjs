@@ -20,6 +20,18 @@ const allowed = [];  // [from, to] windows in which connection errors are expect
 
 const stepsDone = async p => Number((await p.textContent('#steps-done')).split('/')[0]);
 const stateOf = p => p.textContent('#session-state');
+// After a pause, a step already in flight still lands: wait until the page
+// shows what the server has and neither moves for a while; return that count.
+async function settledSteps(p, id) {
+  let last = -1, still = 0;
+  return until(async () => {
+    const [shown, server] = [await stepsDone(p), (await serverApi(`/api/sessions/${id}`)).steps_done];
+    still = shown === server && shown === last ? still + 1 : 0;
+    last = shown;
+    return still >= 3 ? shown : 0;
+  }, 'the steps to settle', 30000, 300);
+}
+const serverApi = (...args) => server.api(...args);
 
 before(async () => {
   const data = tempDir('data');
@@ -135,8 +147,7 @@ test('a session starts and its steps advance on the canvas', {timeout: 60000}, (
 test('pause freezes the run; a single step advances it by exactly one', {timeout: 30000}, () => reportingFailure('05', page, server, async () => {
   await page.click('button[data-action="pause"]');
   await until(async () => (await stateOf(page)) === 'paused', 'paused');
-  await sleep(700);  // a step in flight lands
-  const frozen = await stepsDone(page);
+  const frozen = await settledSteps(page, sessionId);
   const digest = await canvasDigest(page, '.map-canvas');
   await sleep(1200);  // four periods
   assert.equal(await stepsDone(page), frozen);
@@ -168,8 +179,7 @@ test('two pages watching one session see the same steps', {timeout: 60000}, () =
   await until(async () => (await stepsDone(page)) >= n + 3, 'steps after resuming');
   await page.click('button[data-action="pause"]');
   await until(async () => (await stateOf(second)) === 'paused', 'the second page to see the pause');
-  await sleep(700);
-  const m = await stepsDone(page);
+  const m = await settledSteps(page, sessionId);
   await until(async () => (await stepsDone(second)) === m, 'the second page to catch up');
   const paths = await Promise.all([page, second].map(p => p.evaluate(async id => {
     const ws = await fetch(`/api/sessions/${id}`).then(r => r.json());

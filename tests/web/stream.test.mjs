@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 
 class FakeSocket {
   static all = [];
+  static CONNECTING = 0;
   static OPEN = 1;
   constructor(url) {
     this.url = url;
@@ -80,9 +81,61 @@ test('lost frames ask the server for a fresh snapshot', () => {
   assert.deepEqual(ws.sent, []);
   ws.message(frame('step', {step: 5}));
   assert.deepEqual(ws.sent, [{type: 'resync'}]);
+  ws.message(frame('step', {step: 5}));  // more gaps before the snapshot comes: no second request
   ws.message(JSON.stringify({type: 'dropped', count: 3}));
   assert.equal(dropped, 3);
+  assert.deepEqual(ws.sent, [{type: 'resync'}]);
+  ws.message(frame('hello', {id: 3}));
+  ws.message(JSON.stringify({type: 'dropped', count: 1}));
+  assert.equal(dropped, 4);
   assert.deepEqual(ws.sent, [{type: 'resync'}, {type: 'resync'}]);
+});
+
+test('a session the restored server does not know is given up after repeated refusals', async () => {
+  const asked = [];
+  globalThis.fetch = async url => {
+    asked.push(url);
+    return url === '/api/health'
+      ? {json: async () => ({status: 'ok', sessions_restored: true})}
+      : {status: 404};
+  };
+  const reasons = [];
+  new SessionStream(3, {goodbye: r => reasons.push(r)});
+  FakeSocket.all[0].close();  // refused
+  advance(250); FakeSocket.all[1].close();
+  advance(500); FakeSocket.all[2].close();  // the third: ask
+  await new Promise(r => setImmediate(r));
+  assert.deepEqual(asked.sort(), ['/api/health', '/api/sessions/3']);
+  assert.deepEqual(reasons, ['the session no longer exists']);
+  advance(10000);
+  assert.equal(FakeSocket.all.length, 3);
+});
+
+test('while stored sessions are still being rebuilt, a missing one is waited for', async () => {
+  globalThis.fetch = async url => (url === '/api/health'
+    ? {json: async () => ({status: 'ok', sessions_restored: false})} : {status: 404});
+  const stream = new SessionStream(3, {});
+  for (let i = 0; i < 3; ++i) { FakeSocket.all[i].close(); advance(2000); }
+  await new Promise(r => setImmediate(r));
+  assert.equal(stream.closed, false);  // still trying
+  FakeSocket.all.at(-1).close();
+  advance(3000);
+  assert.equal(FakeSocket.all.length, 5);
+  stream.close();
+});
+
+test('closing while still connecting waits for the connection, then closes it', () => {
+  const stream = new SessionStream(3, {});
+  const ws = FakeSocket.all[0];
+  let closed = false;
+  ws.close = () => { closed = true; };
+  stream.close();
+  assert.equal(closed, false);  // closing a connecting socket would log an error in a browser
+  ws.readyState = 1;
+  ws.onopen();
+  assert.equal(closed, true);
+  advance(10000);
+  assert.equal(FakeSocket.all.length, 1);
 });
 
 test('a deleted session is not reconnected to; another goodbye (shutdown) is', () => {

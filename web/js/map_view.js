@@ -159,10 +159,14 @@ export class MapView extends CanvasWidget {
   drawHeat(ctx) {
     const run = this.run;
     const value = s => s[this.heatKind];
-    const values = [...run.seen.values()].map(value).filter(Number.isFinite);
-    if (!values.length) return;
+    let min = Infinity, max = -Infinity;  // (a loop: spreading a huge array into Math.min overflows the stack)
+    for (const seen of run.seen.values()) {
+      const p = value(seen);
+      if (Number.isFinite(p)) { min = Math.min(min, p); max = Math.max(max, p); }
+    }
+    if (min > max) return;
     // Log scale: perplexities span orders of magnitude between known and new terrain.
-    const lo = Math.log(Math.max(1e-9, Math.min(...values))), hi = Math.log(Math.max(1e-9, Math.max(...values)));
+    const lo = Math.log(Math.max(1e-9, min)), hi = Math.log(Math.max(1e-9, max));
     ctx.globalAlpha = this.layers.heat.alpha;
     const {cols} = run.grid;
     for (const [i, seen] of run.seen) {

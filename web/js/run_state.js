@@ -51,6 +51,7 @@ export class RunState {
     this.topicColours = snapshot.topic_colours || [];
     this.lastStep = snapshot.last_step && Object.keys(snapshot.last_step).length ? snapshot.last_step : null;
     if (this.labels && this.labels.length !== this.grid.cols * this.grid.rows) this.labels = null;
+    this.labelSteps = -1;  // a restarted server may be behind what this viewer saw: take its next grid
   }
 
   // 'applied', 'duplicate' (already in the snapshot) or 'gap' (frames lost: resync).
@@ -66,7 +67,10 @@ export class RunState {
         {step: step.step, planner: c.perplexity, word: c.word_perplexity, topic: c.topic_perplexity});
     if (step.topic_colours) this.topicColours = step.topic_colours;
     this.lastStep = step;
-    if (this.session) this.session.steps_done = this.path.length;
+    if (this.session) {
+      this.session.steps_done = this.path.length;
+      if (step.online_vs_truth) this.session.has_truth = true;
+    }
     return 'applied';
   }
 
@@ -78,8 +82,10 @@ export class RunState {
     return true;
   }
 
-  applyState(state) {
-    if (this.session) this.session.state = state;
+  applyState(state, error) {
+    if (!this.session) return;
+    this.session.state = state;
+    if (error !== undefined) this.session.error = error;
   }
 
   // Where the robot is now: the cell of the latest step (it goes to lastStep.next next).

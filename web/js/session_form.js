@@ -92,6 +92,8 @@ export async function sessionForm(container, mapId, {onSubmit, onCompare}) {
     if (field) {
       field.error.textContent = err.detail;
       field.input.setAttribute('aria-invalid', 'true');
+      const folded = field.input.closest('details');
+      if (folded) folded.open = true;  // a field inside closed "Model and refinement" cannot take focus
       field.input.focus();
     }
   };

@@ -7,7 +7,7 @@ import {accessToken} from './api.js';
 import {parseLabelGrid} from './run_state.js';
 
 export class SessionStream {
-  // handlers: hello(snapshot), step(step), grid(grid), state(state),
+  // handlers: hello(snapshot), step(step), grid(grid), state(state, {state, error}),
   // results(summary), dropped(count), goodbye(reason), status({connected, attempt, lagMs})
   constructor(sessionId, handlers) {
     this.id = sessionId;
@@ -17,6 +17,8 @@ export class SessionStream {
     this.dropped = 0;
     this.minDelay = Infinity;  // smallest (arrival − publication): the baseline for lag
     this.lagMs = 0;
+    this.resyncPending = false;  // one snapshot asked for at a time, however many gaps follow
+    this.failures = 0;           // connections refused in a row
     this.staleAfterMs = null;
     this.lastFrameAt = performance.now();
     // A connection can die without a close (a laptop's sleep, a dropped
@@ -46,16 +48,34 @@ export class SessionStream {
     ws.binaryType = 'arraybuffer';
     this.ws = ws;
     ws.onopen = () => {
+      ws.wasOpen = true;
       this.attempt = 0;
+      this.failures = 0;
+      this.lastFrameAt = performance.now();  // the watchdog counts from here
       this.minDelay = Infinity;  // the server may have restarted: a new clock
+      this.resyncPending = false;  // the server sends a hello on every connection
       this.status(true);
     };
     ws.onmessage = e => this.receive(e.data);
     ws.onclose = () => {
       if (this.ws !== ws) return;
       this.ws = null;
+      if (!ws.wasOpen && ++this.failures % 3 === 0) this.checkGone();
       this.reconnectLater();
     };
+  }
+
+  // Refused again and again: if the server is up, has rebuilt its stored
+  // sessions and still does not know this one, it is gone; stop trying.
+  async checkGone() {
+    try {
+      const [health, session] = await Promise.all([fetch('/api/health').then(r => r.json()),
+        fetch(`/api/sessions/${this.id}`)]);
+      if (session.status === 404 && health.sessions_restored !== false && !this.closed) {
+        this.handlers.goodbye?.('the session no longer exists');
+        this.close();
+      }
+    } catch { /* the server is down: keep trying */ }
   }
 
   reconnectLater() {
@@ -95,9 +115,9 @@ export class SessionStream {
     const frame = JSON.parse(data);
     if (frame.sent_us !== undefined) this.measureLag(frame.sent_us);
     switch (frame.type) {
-      case 'hello': this.handlers.hello?.(frame.data); break;
+      case 'hello': this.resyncPending = false; this.handlers.hello?.(frame.data); break;
       case 'step': if (this.handlers.step?.(frame.data) === 'gap') this.resync(); break;
-      case 'state': this.handlers.state?.(frame.data.state); break;
+      case 'state': this.handlers.state?.(frame.data.state, frame.data); break;
       case 'results': this.handlers.results?.(frame.data); break;
       case 'dropped':
         this.dropped += frame.count;
@@ -121,14 +141,21 @@ export class SessionStream {
   }
 
   resync() {
-    if (this.ws?.readyState === WebSocket.OPEN) this.ws.send(JSON.stringify({type: 'resync'}));
+    if (this.resyncPending || this.ws?.readyState !== WebSocket.OPEN) return;
+    this.resyncPending = true;
+    this.ws.send(JSON.stringify({type: 'resync'}));
   }
 
   close() {
     this.closed = true;
     clearTimeout(this.retry);
     clearInterval(this.watchdog);
-    this.ws?.close();
+    const ws = this.ws;
     this.ws = null;
+    if (!ws) return;
+    ws.onclose = ws.onmessage = null;
+    // Closing while still connecting makes the browser log an error: finish connecting first.
+    if (ws.readyState === WebSocket.CONNECTING) ws.onopen = () => ws.close();
+    else ws.close();
   }
 }

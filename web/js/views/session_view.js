@@ -107,14 +107,19 @@ export function mountSession(main, idText) {
 
   function refreshControls() {
     const st = run.state;
-    const periodMs = run.session?.params?.period_ms ?? 200;
-    stream?.expectFramesWithin(st === 'running' ? Math.max(15000, 5 * periodMs) : null);
+    // Silence is suspicious only well beyond a step's usual length (period, or the step's own time when longer).
+    const stepMs = Math.max(run.session?.params?.period_ms ?? 200, (run.lastStep?.refine_ms ?? 0) + (run.lastStep?.plan_ms ?? 0));
+    stream?.expectFramesWithin(st === 'running' ? Math.max(15000, 5 * stepMs) : null);
+    const focused = document.activeElement;
     stateBadge.textContent = st;
     stateBadge.className = `badge state-${st}`;
     playB.disabled = !['paused', 'created', 'interrupted'].includes(st);
     pauseB.disabled = st !== 'running';
     stepB.disabled = !['paused', 'created'].includes(st);
     stopB.disabled = ['finished', 'failed', 'unknown'].includes(st);
+    // Pause and Play swap: keep the keyboard user's focus on whichever is now live.
+    if (focused === pauseB && pauseB.disabled && !playB.disabled) playB.focus();
+    else if (focused === playB && playB.disabled && !pauseB.disabled) pauseB.focus();
     stepsOut.textContent = `${run.stepsDone} / ${run.totalSteps}`;
     errorOut.hidden = !run.session?.error;
     errorOut.textContent = run.session?.error ? `The session failed: ${run.session.error}` : '';
@@ -137,24 +142,36 @@ export function mountSession(main, idText) {
     perplexityChart.setSeries([{name: 'path perplexity', colour: '#4363d8',
       points: run.history.map(s => [s.step + 1, s.path_word_perplexity])}]);
     if (run.session?.has_truth) {
+      miChart.title = 'MI of the online labels with the truth (visited cells)';
       miChart.setSeries([{name: 'online MI', colour: '#e6194b',
         points: run.history.map(s => [s.step + 1, s.online_vs_truth ? s.online_vs_truth.mi_bits : NaN])}]);
     } else {
-      miChart.setSeries([]);
       miChart.title = 'MI over the steps needs the map\'s ground-truth labels';
+      miChart.setSeries([]);
     }
   }
 
+  // One cell query in flight at a time; the newest wanted cell is asked for next.
+  let hoverBusy = false, hoverNext;
   async function showHover(cell) {
     const token = ++hoverToken;
-    if (!cell) return;
+    if (!cell) { hoverNext = undefined; return; }
+    if (hoverBusy) { hoverNext = cell; return; }
+    hoverBusy = true;
     let info;
     try {
       info = await API.cell(id, cell[0], cell[1]);
     } catch {
+      info = null;
+    }
+    hoverBusy = false;
+    if (hoverNext) {
+      const next = hoverNext;
+      hoverNext = undefined;
+      showHover(next);
       return;
     }
-    if (token !== hoverToken || !alive) return;
+    if (!info || token !== hoverToken || !alive) return;
     const total = info.topic_counts ? info.topic_counts.reduce((a, b) => a + b, 0) : 0;
     const ranked = info.topic_counts
       ? info.topic_counts.map((n, k) => [k, n]).filter(([, n]) => n > 0).sort((a, b) => b[1] - a[1]) : [];
@@ -223,7 +240,7 @@ export function mountSession(main, idText) {
   }
 
   API.session(id).then(loadMap).catch(e => {
-    if (e.status === 404) {
+    if (e.status === 404 && alive) {
       stream.close();
       fill(main, h('h1', {}, `No session ${id}`),
         h('p', {}, 'It was deleted, or never existed. ', h('a', {href: '#/sessions'}, 'See every session'), '.'));
@@ -254,7 +271,7 @@ export function mountSession(main, idText) {
     grid: grid => {
       if (run.applyGrid(grid)) { refreshLegend(); view?.invalidate(); }
     },
-    state: st => { run.applyState(st); refreshControls(); pendingResults(); },
+    state: (st, data) => { run.applyState(st, data?.error); refreshControls(); pendingResults(); },
     results: summary => showResults(summary),
     dropped: n => { droppedOut.textContent = n; },
     goodbye: reason => { connBadge.textContent = `closed: ${reason}`; },
