@@ -297,7 +297,11 @@ void SessionManager::absorb_step(Session& s, nlohmann::json& frame, bool live) {
   }
   LiveView view;
   if (live) view = make_live_view(s.id, *s.run, s.truth.get());
-  if (is_checkpoint(s.run->records().size(), s.params.steps))
+  // Each checkpoint is a K×V copy: kept while that is at most 4 MiB (K = 16 at
+  // V = 6000 is 0.4 MiB); larger models report MI at the end only.
+  constexpr std::size_t kMaxCheckpointCounts = std::size_t{1} << 20;
+  if (is_checkpoint(s.run->records().size(), s.params.steps) &&
+      static_cast<std::size_t>(s.run->model().num_topics()) * s.words->vocab_size() <= kMaxCheckpointCounts)
     s.checkpoints.emplace_back(s.run->records().size(), s.run->model().topic_word_model());
   frame["online_vs_truth"] = agreement_json(view.online_vs_truth);
   frame["topic_colours"] = view.topic_colours;
@@ -425,18 +429,16 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
     for (CellId c : s->run->path()) path.push_back({s->words->grid().coord(c).col, s->words->grid().coord(c).row});
     // Z_p of the model as it was at each checkpoint: MI over the steps.
     nlohmann::json over_steps = nlohmann::json::array();
-    for (const auto& [steps, checkpoint_phi] : s->checkpoints) {
-      const RunEvaluation& e = steps == s->run->records().size()
-                                   ? eval
-                                   : evaluate_run(checkpoint_phi, *s->words, labelling, s->params.seed,
-                                                  truth ? &*truth : nullptr, &batch);
-      over_steps.push_back({{"steps", steps}, {"vs_truth", {{"words", agreement(e.truth_words)}, {"cells", agreement(e.truth_cells)}}},
+    const auto point = [&](std::size_t steps, const RunEvaluation& e) {
+      over_steps.push_back({{"steps", steps},
+                            {"vs_truth", {{"words", agreement(e.truth_words)}, {"cells", agreement(e.truth_cells)}}},
                             {"vs_batch", {{"words", agreement(e.batch_words)}, {"cells", agreement(e.batch_cells)}}}});
-    }
-    if (over_steps.empty() || over_steps.back()["steps"] != s->run->records().size())  // stopped early
-      over_steps.push_back({{"steps", s->run->records().size()},
-                            {"vs_truth", {{"words", agreement(eval.truth_words)}, {"cells", agreement(eval.truth_cells)}}},
-                            {"vs_batch", {{"words", agreement(eval.batch_words)}, {"cells", agreement(eval.batch_cells)}}}});
+    };
+    const std::size_t taken = s->run->records().size();
+    for (const auto& [steps, checkpoint_phi] : s->checkpoints)
+      if (steps != taken)
+        point(steps, evaluate_run(checkpoint_phi, *s->words, labelling, s->params.seed, truth ? &*truth : nullptr, &batch));
+    point(taken, eval);  // the final model (also where a stopped run ended)
     s->checkpoints.clear();  // their memory is no longer needed
     nlohmann::json colours = nlohmann::json::array();
     for (int k = 0; k < phi.num_topics; ++k) colours.push_back(hex(label_colour(aligned_colour_index(k, eval.colour_of_topic))));
