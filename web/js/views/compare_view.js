@@ -20,9 +20,15 @@ export function mountCompare(main, mapIdText, idsText = '') {
   const grid = h('div', {class: 'compare-grid'});
   const tableBox = h('div', {});
   const chartsBox = h('div', {class: 'charts'});
+  // Each action goes only to the sessions whose state allows it (the server would refuse the rest).
+  const allowed = {resume: ['paused', 'created', 'interrupted'], pause: ['running'], step: ['paused', 'created']};
   const all = action => async () => {
-    for (const p of panels) {
-      try { await API.control(p.id, action); } catch { /* not possible in that session's state: skip it */ }
+    for (const p of panels.filter(x => allowed[action].includes(x.run.state))) {
+      try {
+        p.run.applyState((await API.control(p.id, action)).state);
+      } catch (e) {
+        alertError(e.title, e.detail);
+      }
     }
   };
   fill(main,
