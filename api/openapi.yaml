@@ -156,7 +156,8 @@ paths:
         and perplexities (the planner's, and word_perplexity (Eq. 7) and topic_perplexity (Eq. 8)
         whichever the planner), topic weights, path perplexity, online_vs_truth (MI/NMI of the visited
         cells' online labels against the truth, null without labels), topic_colours (K "#rrggbb",
-        aligned to the truth's classes)), "state" (data.state), "results" (data = summary.json),
+        aligned to the truth's classes), late_steps (overran steps before this one)), "state"
+        (data.state, data.error), "results" (data = summary.json),
         "dropped" (count of frames this viewer missed), "goodbye" (reason) before the server closes.
         After each step (and after a hello) comes a binary frame with the online label grid:
         "CLG1", u32 session, u32 steps done, u16 cols, u16 rows, then cols*rows u16 labels,

@@ -353,6 +353,9 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s) {
     ++steps_total_;
     std::lock_guard<std::mutex> lock(s->mutex);
     grid = s->label_grid;
+    // Whether this step overran is known only once it is scheduled on; viewers
+    // get the count of the steps before it.
+    frame["late_steps"] = s->late_steps;
   }
   // Publish before the next step can be scheduled, so frames leave in step order.
   if (!frame.is_null() && observer_) observer_(s->id, frame);

@@ -293,6 +293,7 @@ TEST_F(SessionsTest, StepFramesCarryOnlineAgreementAndAlignedColours) {
     ASSERT_TRUE(frame["online_vs_truth"].is_object()) << frame.dump();  // the map has labels
     EXPECT_GE(frame["online_vs_truth"]["mi_bits"].get<double>(), 0.0);
     ASSERT_EQ(frame["topic_colours"].size(), 4u);
+    EXPECT_GE(frame["late_steps"].get<int>(), 0);
     EXPECT_EQ(frame["topic_colours"][0].get<std::string>().size(), 7u);  // "#rrggbb"
   }
   // A viewer joining now gets the whole history, the colours and what the planner saw.

@@ -21,7 +21,7 @@ const hello = (path = [[0, 0]]) => ({
   path, history: path.map((cell, step) => ({step, cell, path_word_perplexity: 2 + step, online_vs_truth: null})),
   seen: [[1, 0, 0, 5.5, 3.5, 2.5]], topic_colours: ['#ff0000', '#00ff00'], last_step: {},
 });
-const step = (n, cell, candidates = []) => ({step: n, cell, next: [0, 0], candidates, path_word_perplexity: 3,
+const step = (n, cell, candidates = []) => ({step: n, cell, next: [0, 0], candidates, path_word_perplexity: 3, late_steps: 2,
   online_vs_truth: {mi_bits: 0.5, nmi: 0.4}, topic_colours: ['#111111', '#222222']});
 
 test('label grid frames parse, little endian, and bad ones are refused', () => {
@@ -57,6 +57,7 @@ test('steps apply in order; repeats are ignored and gaps reported', () => {
   assert.equal(run.applyStep(step(1, [1, 0], [{cell: [2, 1], weight: 1, perplexity: 9, word_perplexity: 7, topic_perplexity: 4}])), 'applied');
   assert.equal(run.stepsDone, 2);
   assert.equal(run.session.steps_done, 2);
+  assert.equal(run.session.late_steps, 2);
   assert.deepEqual(run.seen.get(run.index(2, 1)), {step: 1, planner: 9, word: 7, topic: 4});
   assert.deepEqual(run.topicColours, ['#111111', '#222222']);
   assert.deepEqual(run.history.at(-1).online_vs_truth, {mi_bits: 0.5, nmi: 0.4});

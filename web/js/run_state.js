@@ -69,6 +69,7 @@ export class RunState {
     this.lastStep = step;
     if (this.session) {
       this.session.steps_done = this.path.length;
+      if (step.late_steps !== undefined) this.session.late_steps = step.late_steps;
       if (step.online_vs_truth) this.session.has_truth = true;
     }
     return 'applied';
