@@ -24,7 +24,9 @@ export function mountMap(main, idText) {
     try {
       m = await API.map(id);
     } catch (e) {
-      fill(head, h('h1', {}, 'Map not found'), h('p', {}, e.message, ' ', h('a', {href: '#/'}, 'Back to the maps')));
+      if (!alive) return;
+      fill(head, h('h1', {}, e.status === 404 ? 'Map not found' : e.title),
+        h('p', {}, e.detail || e.message, ' ', h('a', {href: '#/'}, 'Back to the maps')));
       return;
     }
     if (!alive) return;
