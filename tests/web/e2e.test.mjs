@@ -130,11 +130,13 @@ test('a session starts and its steps advance on the canvas', {timeout: 60000}, (
   const box = await page.locator('.map-canvas').boundingBox();
   const robot = (await server.api(`/api/sessions/${sessionId}`)).last_step.cell;
   const cols = 32;
-  await page.mouse.move(box.x + (robot[0] + 0.5) * box.width / cols, box.y + (robot[1] + 0.5) * box.height / cols);
+  // (locator.hover scrolls the point into view and checks nothing, such as the sticky header, covers it)
+  const hoverCell = ([c, r]) => page.locator('.map-canvas').hover({position: {x: (c + 0.5) * box.width / cols, y: (r + 0.5) * box.height / cols}});
+  await hoverCell(robot);
   await page.waitForSelector('#hover .bars li');
   // A candidate of the last step shows both perplexities; the heat map can show either.
   const candidate = (await server.api(`/api/sessions/${sessionId}`)).last_step.candidates[0].cell;
-  await page.mouse.move(box.x + (candidate[0] + 0.5) * box.width / cols, box.y + (candidate[1] + 0.5) * box.height / cols);
+  await hoverCell(candidate);
   await until(async () => /word perplexity[\d.]+topic perplexity[\d.]+/.test(await page.textContent('#hover')), 'the perplexities');
   await page.check('#layer-heat');
   await page.selectOption('#heat-kind', 'topic');

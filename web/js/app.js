@@ -24,6 +24,8 @@ function route() {
   cleanup = null;
   const main = document.getElementById('main');
   main.replaceChildren();
+  // One document for every page: a new page starts at its top, not where the last one was scrolled.
+  window.scrollTo(0, 0);
   for (const [pattern, mount] of routes) {
     const m = location.hash.match(pattern);
     if (m) {
