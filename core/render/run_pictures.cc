@@ -56,6 +56,16 @@ cv::Mat render_path(const cv::Mat& map_bgr, const Exploration& run, const std::v
   return out;
 }
 
+cv::Mat render_ground_truth(const CellGrid& grid, const GroundTruth& truth) {
+  std::vector<int> identity(truth.num_classes);
+  std::vector<std::string> classes;
+  for (int c = 0; c < truth.num_classes; ++c) {
+    identity[c] = c;
+    classes.push_back("class " + std::to_string(c) + " (value " + std::to_string(truth.class_values[c]) + ")");
+  }
+  return render_labelling(grid, truth.cell_class, identity, "ground truth", classes);
+}
+
 cv::Mat render_labelling(const CellGrid& grid, const std::vector<TopicLabel>& cell_labels,
                          const std::vector<int>& colour_of_topic, const std::string& title,
                          const std::vector<std::string>& legend) {

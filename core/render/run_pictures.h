@@ -22,6 +22,10 @@ cv::Mat render_labelling(const CellGrid& grid, const std::vector<TopicLabel>& ce
                          const std::vector<int>& colour_of_topic, const std::string& title,
                          const std::vector<std::string>& legend);
 
+// The ground truth's cell classes in the same style, class c in colour c, so
+// it reads beside a labelling coloured through its colour_of_topic.
+cv::Mat render_ground_truth(const CellGrid& grid, const GroundTruth& truth);
+
 // Images side by side, same height.
 cv::Mat side_by_side(const std::vector<cv::Mat>& images);
 

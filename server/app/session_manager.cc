@@ -459,17 +459,8 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
                 render_labelling(s->words->grid(), eval.map.cell_labels, eval.colour_of_topic,
                                  "Z_p after " + std::to_string(s->run->records().size()) + " steps of " + s->params.planner,
                                  legend));
-    if (truth) {
-      // The ground truth in the same style and colours, to set beside Z_p.
-      std::vector<int> identity(truth->num_classes);
-      std::vector<std::string> classes;
-      for (int c = 0; c < truth->num_classes; ++c) {
-        identity[c] = c;
-        classes.push_back("class " + std::to_string(c) + " (value " + std::to_string(truth->class_values[c]) + ")");
-      }
-      cv::imwrite((dir / "truth.png").string(),
-                  render_labelling(s->words->grid(), truth->cell_class, identity, "ground truth", classes));
-    }
+    // The ground truth in the same style and colours, to set beside Z_p.
+    if (truth) cv::imwrite((dir / "truth.png").string(), render_ground_truth(s->words->grid(), *truth));
     cv::imwrite((dir / "path.png").string(), render_path(maps_.image(s->map_id), *s->run, eval.colour_of_topic));
     {
       std::lock_guard<std::mutex> lock(s->mutex);

@@ -77,13 +77,7 @@ void run(const ExploreCommand& o) {
                 eval.truth_words ? (", MI " + std::to_string(eval.truth_words->mi_bits).substr(0, 5) + " bits").c_str()
                                  : "");
   std::vector<cv::Mat> panels = {render_labelling(grid, eval.map.cell_labels, eval.colour_of_topic, title, legend)};
-  if (truth) {
-    std::vector<int> identity(truth->num_classes);
-    for (int k = 0; k < truth->num_classes; ++k) identity[k] = k;
-    std::vector<std::string> classes;
-    for (int k = 0; k < truth->num_classes; ++k) classes.push_back("class " + std::to_string(truth->class_values[k]));
-    panels.push_back(render_labelling(grid, truth->cell_class, identity, "ground truth", classes));
-  }
+  if (truth) panels.push_back(render_ground_truth(grid, *truth));
   write_png(o.out + "/labelling.png", side_by_side(panels));
   write_path_csv(o.out + "/path.csv", run);
   save_model_file(o.out + "/model.curio", phi);
