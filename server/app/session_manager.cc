@@ -61,6 +61,13 @@ namespace {
 
 using Session = SessionManager::Session;
 
+// [[col, row], ...] of a path's cells.
+nlohmann::json path_json(const CellGrid& grid, const std::vector<CellId>& cells) {
+  nlohmann::json out = nlohmann::json::array();
+  for (CellId c : cells) out.push_back({grid.coord(c).col, grid.coord(c).row});
+  return out;
+}
+
 nlohmann::json agreement_json(const std::optional<Agreement>& a) {
   if (!a) return nullptr;
   return {{"mi_bits", a->mi_bits}, {"nmi", a->nmi}};
@@ -238,10 +245,7 @@ void SessionManager::restore() {
   restored_ = true;
 }
 
-bool SessionManager::exists(std::int64_t id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return sessions_.count(id) != 0;
-}
+bool SessionManager::exists(std::int64_t id) { return find_if_any(id) != nullptr; }
 
 SessionManager::~SessionManager() { shutdown(); }
 
@@ -268,12 +272,16 @@ void SessionManager::shutdown() {
   }
 }
 
-std::shared_ptr<Session> SessionManager::find(std::int64_t id) {
+std::shared_ptr<Session> SessionManager::find_if_any(std::int64_t id) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = sessions_.find(id);
-  if (it == sessions_.end())
-    throw HttpProblem{http::status::not_found, "Unknown session", "no session with id " + std::to_string(id)};
-  return it->second;
+  return it == sessions_.end() ? nullptr : it->second;
+}
+
+std::shared_ptr<Session> SessionManager::find(std::int64_t id) {
+  auto s = find_if_any(id);
+  if (!s) throw HttpProblem{http::status::not_found, "Unknown session", "no session with id " + std::to_string(id)};
+  return s;
 }
 
 void SessionManager::schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay) {
@@ -428,8 +436,7 @@ void SessionManager::compute_results(const std::shared_ptr<Session>& s) {
     const auto dir = results_path(s->id, "");
     std::filesystem::create_directories(dir);
     const auto agreement = agreement_json;
-    nlohmann::json path = nlohmann::json::array();
-    for (CellId c : s->run->path()) path.push_back({s->words->grid().coord(c).col, s->words->grid().coord(c).row});
+    const nlohmann::json path = path_json(s->words->grid(), s->run->path());
     // Z_p of the model as it was at each checkpoint: MI over the steps.
     nlohmann::json over_steps = nlohmann::json::array();
     const auto point = [&](std::size_t steps, const RunEvaluation& e) {
@@ -526,30 +533,18 @@ std::string SessionManager::metrics_text() {
 }
 
 std::string SessionManager::label_grid(std::int64_t id) {
-  std::shared_ptr<Session> s;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = sessions_.find(id);
-    if (it == sessions_.end()) return "";
-    s = it->second;
-  }
+  const auto s = find_if_any(id);
+  if (!s) return "";
   std::lock_guard<std::mutex> lock(s->mutex);
   return s->label_grid;
 }
 
 std::string SessionManager::snapshot_json(std::int64_t id) {
-  std::shared_ptr<Session> s;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = sessions_.find(id);
-    if (it == sessions_.end()) return "";
-    s = it->second;
-  }
+  const auto s = find_if_any(id);
+  if (!s) return "";
   nlohmann::json j = info(*s);
   std::lock_guard<std::mutex> lock(s->mutex);
-  nlohmann::json path = nlohmann::json::array();
-  for (CellId c : s->path) path.push_back({s->words->grid().coord(c).col, s->words->grid().coord(c).row});
-  j["path"] = std::move(path);
+  j["path"] = path_json(s->words->grid(), s->path);
   j["grid"] = {{"cols", s->words->grid().cols()}, {"rows", s->words->grid().rows()},
                {"cell_px", s->words->grid().cell_px()}};
   j["history"] = s->history;

@@ -72,7 +72,8 @@ class SessionManager {
 
  private:
   nlohmann::json create(const nlohmann::json& body);
-  std::shared_ptr<Session> find(std::int64_t id);
+  std::shared_ptr<Session> find(std::int64_t id);        // throws a 404 HttpProblem if unknown
+  std::shared_ptr<Session> find_if_any(std::int64_t id);  // nullptr if unknown
   void schedule(const std::shared_ptr<Session>& s, std::chrono::steady_clock::duration delay);
   // One step on the worker pool; schedules the next while the session is running.
   void run_step(const std::shared_ptr<Session>& s);
