@@ -11,7 +11,7 @@ import {after, before, test} from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import {ARTIFACTS, Server, assertNoBlankCanvases, canvasDigest, freePort, launch, makeMosaic, reportingFailure,
+import {ARTIFACTS, SOURCE, Server, assertNoBlankCanvases, canvasDigest, freePort, launch, makeMosaic, reportingFailure,
   screenshot, sleep, tempDir, until, watchConsole} from './harness.mjs';
 
 let server, browser, page, mapId, sessionId;
@@ -32,6 +32,14 @@ async function settledSteps(p, id) {
   }, 'the steps to settle', 30000, 300);
 }
 const serverApi = (...args) => server.api(...args);
+// Fills the map page's session form; budget sits under the folded "Model and refinement".
+async function fillSessionForm(p, {K, steps, period, budget}) {
+  await p.fill(`#map${mapId}-K`, String(K));
+  await p.fill(`#map${mapId}-steps`, String(steps));
+  await p.fill(`#map${mapId}-period_ms`, String(period));
+  await p.click('summary:has-text("Model and refinement")');
+  await p.fill(`#map${mapId}-budget`, String(budget));
+}
 
 before(async () => {
   const data = tempDir('data');
@@ -92,6 +100,22 @@ test('a corrupt upload gets the server\'s explanation, and nothing is stored', {
   await alert.locator('button').click();
 }));
 
+test('a large map shows its word extraction progress until it is ready', {timeout: 120000}, () => reportingFailure('02b', page, server, async () => {
+  // NASA's Blue Marble (2700×1350, marble-qt-data): seconds of extraction, long enough to watch.
+  const big = path.join(SOURCE, 'var/data/maps/bluemarble.jpg');
+  assert.ok(fs.existsSync(big), `${big} is missing: run scripts/fetch-data.sh`);
+  await page.setInputFiles('#map-file', big);
+  await page.fill('#map-name', 'e2e blue marble');
+  await page.click('button:has-text("Upload")');
+  const card = page.locator('.map-card', {hasText: 'e2e blue marble'});
+  await card.locator('progress[aria-label="extracting e2e blue marble"]').waitFor({timeout: 10000});
+  assert.match(await card.textContent(), /extracting words/);
+  await card.locator('img').waitFor({timeout: 110000});  // the thumbnail once ready
+  assert.equal(await card.getAttribute('data-status'), 'ready');
+  // Out of the way of the sessions to come (and of the restart, which re-extracts every map).
+  await server.api(`/api/maps/${await card.getAttribute('data-map-id')}`, {method: 'DELETE'});
+}));
+
 test('the session form comes from the declared ranges and shows the server\'s validation', {timeout: 30000}, () => reportingFailure('03', page, server, async () => {
   await page.click(`.map-card[data-map-id="${mapId}"]`);
   await page.waitForSelector('form.session-form');
@@ -111,11 +135,7 @@ test('the session form comes from the declared ranges and shows the server\'s va
 }));
 
 test('a session starts and its steps advance on the canvas', {timeout: 60000}, () => reportingFailure('04', page, server, async () => {
-  await page.fill(`#map${mapId}-K`, '6');
-  await page.fill(`#map${mapId}-steps`, '30');
-  await page.fill(`#map${mapId}-period_ms`, '300');
-  await page.click('summary:has-text("Model and refinement")');
-  await page.fill(`#map${mapId}-budget`, '20000');
+  await fillSessionForm(page, {K: 6, steps: 30, period: 300, budget: 20000});
   await page.click('button:has-text("Start session")');
   await page.waitForURL(/#\/sessions\/\d+$/);
   sessionId = Number(page.url().match(/sessions\/(\d+)/)[1]);
@@ -144,6 +164,9 @@ test('a session starts and its steps advance on the canvas', {timeout: 60000}, (
   await screenshot(page, '03-session-live');
   await page.mouse.move(0, 0);
   await page.uncheck('#layer-heat');  // back to the defaults, which a second page will have
+  // The stream's health is on show: lag in ms and a count of dropped frames.
+  assert.match(await page.textContent('#lag'), /^\d+ ms$/);
+  assert.equal(await page.textContent('#dropped'), '0');
 }));
 
 test('pause freezes the run; a single step advances it by exactly one', {timeout: 30000}, () => reportingFailure('05', page, server, async () => {
@@ -155,6 +178,11 @@ test('pause freezes the run; a single step advances it by exactly one', {timeout
   assert.equal(await stepsDone(page), frozen);
   assert.equal((await server.api(`/api/sessions/${sessionId}`)).steps_done, frozen);
   assert.equal(await canvasDigest(page, '.map-canvas'), digest);
+  // Paused, so only the controls change the picture: fading the path out changes it, fading it back restores it.
+  await page.locator('#fade-path').fill('0');
+  await until(async () => (await canvasDigest(page, '.map-canvas')) !== digest, 'the path to fade');
+  await page.locator('#fade-path').fill('0.9');
+  await until(async () => (await canvasDigest(page, '.map-canvas')) === digest, 'the path to come back');
   await page.click('button[data-action="step"]');
   await until(async () => (await stepsDone(page)) === frozen + 1, 'one step');
   await sleep(800);
@@ -226,11 +254,7 @@ test('at the end: the labelling beside the truth, MI, plots and downloads', {tim
 test('four planners compared side by side, live, with a results table', {timeout: 180000}, () => reportingFailure('08', page, server, async () => {
   await page.goto(`${server.base}/#/maps/${mapId}`);
   await page.waitForSelector('form.session-form');
-  await page.fill(`#map${mapId}-steps`, '12');
-  await page.fill(`#map${mapId}-period_ms`, '150');
-  await page.fill(`#map${mapId}-K`, '6');
-  await page.click('summary:has-text("Model and refinement")');
-  await page.fill(`#map${mapId}-budget`, '10000');
+  await fillSessionForm(page, {K: 6, steps: 12, period: 150, budget: 10000});
   await page.click('button:has-text("Compare the four planners")');
   await page.waitForURL(/#\/compare\//);
   await page.waitForSelector('.compare-panel >> nth=3');
