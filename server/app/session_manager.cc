@@ -249,7 +249,16 @@ bool SessionManager::exists(std::int64_t id) { return find_if_any(id) != nullptr
 
 SessionManager::~SessionManager() { shutdown(); }
 
+void SessionManager::post_work(std::function<void()> work) {
+  ++tasks_;
+  boost::asio::post(workers_, [this, work = std::move(work)] {
+    work();
+    --tasks_;  // last: shutdown() waits for this, so the manager outlives every task
+  });
+}
+
 void SessionManager::shutdown() {
+  stopping_ = true;  // no new results are started
   std::vector<std::shared_ptr<Session>> all;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -260,16 +269,11 @@ void SessionManager::shutdown() {
     if (s->state == "running") s->state = "interrupted";
     s->timer.cancel();
   }
-  for (auto& s : all) {
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(s->mutex);
-        if (!s->in_flight) break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    persist(*s);
-  }
+  // Every task on the pool, not just each session's step: a step's tail
+  // (persisting, starting results) runs after it clears in_flight, and a
+  // deleted session's step is no longer in sessions_.
+  while (tasks_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  for (auto& s : all) persist(*s);
 }
 
 std::shared_ptr<Session> SessionManager::find_if_any(std::int64_t id) {
@@ -292,7 +296,7 @@ void SessionManager::schedule(const std::shared_ptr<Session>& s, std::chrono::st
     std::lock_guard<std::mutex> lock(s->mutex);
     if (s->state != "running" || s->in_flight) return;
     s->in_flight = true;
-    boost::asio::post(workers_, [this, s] { run_step(s); });
+    post_work([this, s] { run_step(s); });
   });
 }
 
@@ -408,11 +412,11 @@ void SessionManager::run_step(const std::shared_ptr<Session>& s) {
 void SessionManager::start_results(const std::shared_ptr<Session>& s) {
   // A session that ran to its end, or was stopped after at least one step:
   // its results are those of the path so far.
-  if (limits_.results_dir.empty()) return;
+  if (limits_.results_dir.empty() || stopping_) return;
   std::lock_guard<std::mutex> lock(s->mutex);
   if (s->in_flight || s->results_ready || s->deleted || s->steps_done == 0) return;
   s->in_flight = true;  // results hold the run too
-  boost::asio::post(workers_, [this, s] { compute_results(s); });
+  post_work([this, s] { compute_results(s); });
 }
 
 std::filesystem::path SessionManager::results_path(std::int64_t id, const std::string& file) const {
@@ -735,7 +739,7 @@ void SessionManager::register_routes(Router& router) {
         if (state != "paused" && state != "created") refuse("single steps are for paused or created sessions");
         if (s->in_flight) refuse("a step is already running");
         s->in_flight = true;
-        boost::asio::post(workers_, [this, s] { run_step(s); });
+        post_work([this, s] { run_step(s); });
       } else if (action == "stop") {
         if (state == "finished" || state == "failed") refuse("the session has already ended");
         s->state = "finished";

@@ -101,6 +101,10 @@ class SessionManager {
   std::int64_t next_id_ = 1;
   std::atomic<std::uint64_t> steps_total_{0}, late_total_{0};
   std::atomic<bool> restored_{false};
+  // Work on the pool goes through post_work, so shutdown() can wait for all of it.
+  void post_work(std::function<void()> work);
+  std::atomic<int> tasks_{0};
+  std::atomic<bool> stopping_{false};
 };
 
 // Parameters of a new session from its JSON body; throws HttpProblem (422)
