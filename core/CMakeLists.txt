@@ -27,6 +27,7 @@ add_library(curio_core
   image/gimp_pattern.cc
   world/texture_mosaic.cc
   features/nearest_centre.cc
+  simd/kernel_choice.cc
   util/allocator_tuning.cc
   util/version.cc
   explore/planner.cc
@@ -50,17 +51,32 @@ target_compile_definitions(curio_core PRIVATE CURIO_VERSION="${PROJECT_VERSION}"
 target_link_libraries(curio_core PUBLIC Threads::Threads ${OpenCV_LIBS})
 target_include_directories(curio_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
-# The AVX-512 kernel is compiled with its own flags and chosen at run time, so
-# the same binary runs on CPUs without it.
+# The vector kernels are compiled with their own flags, whatever the global
+# -march, and chosen at run time (core/simd/kernel_choice.cc), so the same
+# binary runs on CPUs without them. The rest of the library — the portable
+# kernels included — gets only the global flags.
 include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma -mpopcnt" CURIO_COMPILER_HAS_AVX2)
 check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512bw -mavx512vl" CURIO_COMPILER_HAS_AVX512)
-if(CURIO_COMPILER_HAS_AVX512 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc features/nearest_centre_avx512.cc)
-  # GCC 12's own AVX-512 headers trip -W(maybe-)uninitialized (their _mm512_undefined
-  # helpers), not our code, so those warnings are off for this file.
-  set_source_files_properties(model/gibbs_kernel_avx512.cc PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized;-Wno-uninitialized")
-  set_source_files_properties(features/nearest_centre_avx512.cc PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mpopcnt;-mfma;-Wno-maybe-uninitialized;-Wno-uninitialized")
-  target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX512_KERNEL)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(CURIO_COMPILER_HAS_AVX2)
+    target_sources(curio_core PRIVATE model/gibbs_kernel_avx2.cc features/nearest_centre_avx2.cc
+      features/nearest_hamming_popcnt.cc)
+    # No FMA in the Gibbs kernel: the portable twin multiplies and adds separately.
+    set_source_files_properties(model/gibbs_kernel_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2")
+    # FMA in the Euclidean search: the portable twin uses std::fmaf in the same order.
+    set_source_files_properties(features/nearest_centre_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    set_source_files_properties(features/nearest_hamming_popcnt.cc PROPERTIES COMPILE_OPTIONS "-mpopcnt")
+    target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX2_KERNEL)
+  endif()
+  if(CURIO_COMPILER_HAS_AVX512)
+    target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc features/nearest_centre_avx512.cc)
+    # GCC 12's own AVX-512 headers trip -W(maybe-)uninitialized (their _mm512_undefined
+    # helpers), not our code, so those warnings are off for these files.
+    set_source_files_properties(model/gibbs_kernel_avx512.cc PROPERTIES
+      COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized;-Wno-uninitialized")
+    set_source_files_properties(features/nearest_centre_avx512.cc PROPERTIES
+      COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;-Wno-maybe-uninitialized;-Wno-uninitialized")
+    target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX512_KERNEL)
+  endif()
 endif()

@@ -9,6 +9,7 @@ function(curio_test name)
 endfunction()
 
 curio_test(core_grid_test core/cell_grid_test.cc core/cell_words_test.cc)
+curio_test(core_simd_test core/kernel_choice_test.cc)
 curio_test(core_model_test
   core/topic_model_test.cc
   core/exact_posterior_test.cc

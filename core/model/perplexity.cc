@@ -5,15 +5,12 @@
 namespace curio {
 namespace {
 
-// p(v | k) for all k, with the exact −1 of the word's own label when it has one.
-void word_given_topic(const TopicModel& model, VocabId v, int own, std::vector<double>& out) {
+// p(v | k) for all k.
+void word_given_topic(const TopicModel& model, VocabId v, std::vector<double>& out) {
   const int K = model.num_topics();
   const double beta = model.params().beta;
   const double vocab_beta = static_cast<double>(model.vocab_size()) * beta;
-  for (int k = 0; k < K; ++k) {
-    const int minus = k == own ? 1 : 0;
-    out[k] = (model.topic_word_count(k, v) - minus + beta) / (model.topic_count(k) - minus + vocab_beta);
-  }
+  for (int k = 0; k < K; ++k) out[k] = (model.topic_word_count(k, v) + beta) / (model.topic_count(k) + vocab_beta);
 }
 
 }  // namespace
@@ -38,7 +35,7 @@ double word_perplexity(const TopicModel& model, CellId g, const std::vector<doub
   std::vector<double> pv(K);
   double log_sum = 0;
   for (VocabId v : vocab) {
-    word_given_topic(model, v, -1, pv);
+    word_given_topic(model, v, pv);
     double p = 0;
     for (int k = 0; k < K; ++k) p += pv[k] * path_topics[k];
     log_sum += std::log(p);
@@ -51,32 +48,15 @@ double topic_perplexity(const TopicModel& model, CellId g, Rng& rng) {
 }
 
 double topic_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics, Rng& rng) {
-  const auto vocab = model.words().vocab_of(g);
-  if (vocab.empty()) return 1.0;
-  const int K = model.num_topics();
-  const double alpha = model.params().alpha;
-  const bool counted = model.is_added(g);
-  const auto labels = model.labels_of(g);
-  const std::vector<std::int32_t> neighbourhood = model.neighbourhood_topic_counts(g);
-  std::vector<double> p(K);
+  const std::size_t n = model.words().count(g);
+  if (n == 0) return 1.0;
+  // The temporary labels come from the sampler's own kernel (float Eq. 2, the
+  // process's instruction set), so they are the same on every CPU.
+  std::vector<TopicLabel> z(n);
+  model.draw_temporary_labels(g, rng, z);
   double log_sum = 0;
-  for (std::size_t i = 0; i < vocab.size(); ++i) {
-    const int own = counted ? labels[i] : -1;
-    word_given_topic(model, vocab[i], own, p);
-    double total = 0;
-    for (int k = 0; k < K; ++k) total += (p[k] *= neighbourhood[k] - (k == own ? 1 : 0) + alpha);
-    double u = rng.uniform() * total;
-    int z = K - 1;
-    for (int k = 0; k < K; ++k) {
-      if (u < p[k]) {
-        z = k;
-        break;
-      }
-      u -= p[k];
-    }
-    log_sum += std::log(path_topics[z]);
-  }
-  return std::exp(-log_sum / static_cast<double>(vocab.size()));
+  for (TopicLabel k : z) log_sum += std::log(path_topics[k]);
+  return std::exp(-log_sum / static_cast<double>(n));
 }
 
 double model_word_perplexity(const TopicModel& model) {

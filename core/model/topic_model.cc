@@ -1,5 +1,6 @@
 #include "core/model/topic_model.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -41,29 +42,56 @@ void TopicModel::refine_cell(CellId c) {
   resample(c, /*initial=*/false);
 }
 
-void TopicModel::resample(CellId c, bool initial) {
-  const std::uint32_t n = words_->count(c);
-  if (n == 0) return;
-  // n_{G(c)} is constant while we sweep c except for c's own changes, which the
-  // kernel tracks; other cells do not move meanwhile.
-  alignas(64) std::int32_t neighbourhood[TopicModelParams::kMaxTopics + gibbs::kLanes] = {};
-  for (CellId g : neighbourhood_.of(c)) {
-    const std::int32_t* row = cell_topic_.data() + static_cast<std::size_t>(g) * stride_;
-    for (int k = 0; k < stride_; ++k) neighbourhood[k] += row[k];
-  }
-  gibbs::CellJob job;
+template <typename Job>
+Job TopicModel::kernel_job(CellId c) const {
+  Job job;
   job.num_topics = params_.num_topics;
   job.stride = stride_;
   job.alpha = alpha_f_;
   job.beta = beta_f_;
   job.vocab_beta = vocab_beta_f_;
   job.vocab = words_->vocab().data() + words_->begin(c);
+  job.num_words = words_->count(c);
+  return job;
+}
+
+void TopicModel::resample(CellId c, bool initial) {
+  const std::uint32_t n = words_->count(c);
+  if (n == 0) return;
+  // n_{G(c)} is constant while we sweep c except for c's own changes, which the
+  // kernel tracks; other cells do not move meanwhile.
+  alignas(64) std::int32_t neighbourhood[TopicModelParams::kMaxTopics + gibbs::kLanes];
+  sum_neighbourhood(c, neighbourhood);
+  auto job = kernel_job<gibbs::CellJob>(c);
   job.labels = labels_.data() + words_->begin(c);
-  job.num_words = n;
   job.cell_counts = cell_topic_.data() + static_cast<std::size_t>(c) * stride_;
   job.neighbourhood = neighbourhood;
   gibbs::resample_learning(job, {topic_word_.data(), topic_.data()}, initial, rng_);
   token_updates_ += n;
+}
+
+void TopicModel::sum_neighbourhood(CellId c, std::int32_t* out) const {
+  std::fill(out, out + stride_, 0);
+  for (CellId g : neighbourhood_.of(c)) {
+    const std::int32_t* row = cell_topic_.data() + static_cast<std::size_t>(g) * stride_;
+    for (int k = 0; k < stride_; ++k) out[k] += row[k];
+  }
+}
+
+void TopicModel::draw_temporary_labels(CellId g, Rng& rng, std::span<TopicLabel> drawn) const {
+  const std::uint32_t n = words_->count(g);
+  if (drawn.size() != n)
+    throw std::invalid_argument("draw_temporary_labels: cell " + std::to_string(g) + " has " + std::to_string(n) +
+                                " words, not " + std::to_string(drawn.size()));
+  if (n == 0) return;
+  alignas(64) std::int32_t neighbourhood[TopicModelParams::kMaxTopics + gibbs::kLanes];
+  sum_neighbourhood(g, neighbourhood);
+  auto job = kernel_job<gibbs::DrawJob>(g);
+  job.own_labels = added_[g] ? labels_.data() + words_->begin(g) : nullptr;
+  job.neighbourhood = neighbourhood;
+  job.topic_word = topic_word_.data();
+  job.topic = topic_.data();
+  gibbs::draw_labels(job, drawn.data(), rng);
 }
 
 std::span<const TopicLabel> TopicModel::labels_of(CellId c) const {

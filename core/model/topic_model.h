@@ -51,6 +51,12 @@ class TopicModel {
   // n_{G(c)}^k for k = 0..K-1.
   std::vector<std::int32_t> neighbourhood_topic_counts(CellId c) const;
 
+  // Topic perplexity's temporary labels (Eq. 8): for each word of g a label
+  // drawn from Eq. 2 given the current counts — each word's own label left
+  // out if g is added — as the sampler would draw it, changing nothing.
+  // `drawn` must hold words().count(g) labels.
+  void draw_temporary_labels(CellId g, Rng& rng, std::span<TopicLabel> drawn) const;
+
   // Total number of single-word Gibbs updates performed (adds and refinements).
   std::uint64_t token_updates() const { return token_updates_; }
   Rng& rng() { return rng_; }
@@ -67,6 +73,11 @@ class TopicModel {
 
  private:
   void resample(CellId c, bool initial);
+  // n_{G(c)}^k over the padded stride, into out (stride entries).
+  void sum_neighbourhood(CellId c, std::int32_t* out) const;
+  // A Gibbs kernel job (gibbs::CellJob or DrawJob) with c's words and the priors.
+  template <typename Job>
+  Job kernel_job(CellId c) const;
 
   std::shared_ptr<const CellWords> words_;
   TopicModelParams params_;

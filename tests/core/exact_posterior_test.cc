@@ -13,8 +13,8 @@
 #include <cmath>
 #include <map>
 
-#include "core/model/gibbs_kernel.h"
 #include "core/model/topic_model.h"
+#include "tests/core/test_kernels.h"
 
 namespace curio {
 namespace {
@@ -216,12 +216,12 @@ TEST(ExactPosterior, EnumerationMatchesClosedFormLdaWhenDeltaIsZero) {
   for (std::size_t s = 0; s < pi.size(); ++s) EXPECT_NEAR(pi[s], lda[s], 1e-9) << "state " << s;
 }
 
-class ExactPosteriorSeeds : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+class ExactPosteriorSeeds : public ::testing::TestWithParam<std::tuple<int, simd::Kernel>> {};
 
 TEST_P(ExactPosteriorSeeds, SamplerFrequenciesMatchTheExactStationaryDistribution) {
-  const auto [delta, vector_kernel] = GetParam();
-  if (vector_kernel && !gibbs::vector_kernel_available()) GTEST_SKIP() << "no AVX-512";
-  gibbs::set_vector_kernel_enabled(vector_kernel);
+  const auto [delta, kernel] = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
+  const simd::ScopedKernel scoped(kernel);
   const TinyWorld t = tiny_world(delta);
   const auto pi = ExactChain(t, Exclusion::kOwnLabelOnly).stationary();
   const auto wrong = ExactChain(t, Exclusion::kNone).stationary();
@@ -235,11 +235,15 @@ TEST_P(ExactPosteriorSeeds, SamplerFrequenciesMatchTheExactStationaryDistributio
     const auto [bad, bad_df] = chi_square(counts, wrong, kSamples);
     EXPECT_GT(bad, chi_square_critical(bad_df)) << "seed " << seed;
   }
-  gibbs::set_vector_kernel_enabled(true);
+}
+
+std::string delta_and_kernel(const ::testing::TestParamInfo<std::tuple<int, simd::Kernel>>& p) {
+  return "delta" + std::to_string(std::get<0>(p.param)) + "_" + std::string(simd::kernel_name(std::get<1>(p.param)));
 }
 
 INSTANTIATE_TEST_SUITE_P(DeltaAndKernel, ExactPosteriorSeeds,
-                         ::testing::Combine(::testing::Values(0, 1), ::testing::Bool()));
+                         ::testing::Combine(::testing::Values(0, 1), ::testing::ValuesIn(simd::kAllKernels)),
+                         delta_and_kernel);
 
 }  // namespace
 }  // namespace curio

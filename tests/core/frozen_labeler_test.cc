@@ -4,7 +4,7 @@
 
 #include "core/eval/mutual_information.h"
 #include "core/model/batch_learning.h"
-#include "core/model/gibbs_kernel.h"
+#include "tests/core/test_kernels.h"
 #include "tests/core/test_worlds.h"
 
 namespace curio {
@@ -37,23 +37,42 @@ TEST(FrozenLabeler, LabelsAWholeMapWithAModelLearnedOnPartOfIt) {
   for (TopicLabel z : labels.cell_labels) EXPECT_LT(z, 3);
 }
 
-TEST(FrozenLabeler, IsDeterministicAndKernelIndependent) {
+TEST(FrozenLabeler, IsDeterministic) {
   const World world = testing::small_world(2, 4, 10, 40, 200);
   TopicModel model(world.words, testing::params_with(20), 3);
   BatchOptions options;
   options.max_sweeps = 5;
   learn_batch(model, options);
   const TopicWordModel phi = model.topic_word_model();
-  const auto a = label_with_frozen_model(phi, *world.words, {}, 4);
-  const auto b = label_with_frozen_model(phi, *world.words, {}, 4);
-  EXPECT_EQ(a.word_labels, b.word_labels);
-  if (gibbs::vector_kernel_available()) {
-    gibbs::set_vector_kernel_enabled(false);
-    const auto c = label_with_frozen_model(phi, *world.words, {}, 4);
-    gibbs::set_vector_kernel_enabled(true);
-    EXPECT_EQ(a.word_labels, c.word_labels);
+  EXPECT_EQ(label_with_frozen_model(phi, *world.words, {}, 4).word_labels,
+            label_with_frozen_model(phi, *world.words, {}, 4).word_labels);
+}
+
+// Every vector kernel labels exactly as the portable one, for K in one block,
+// several blocks, and above what the vector kernels handle.
+class FrozenKernelAgreement : public ::testing::TestWithParam<simd::Kernel> {};
+
+TEST_P(FrozenKernelAgreement, VectorAndPortableKernelsLabelAlike) {
+  const simd::Kernel kernel = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
+  const World world = testing::small_world(2, 4, 10, 40, 200);
+  for (int K : {5, 16, 20, 64, 70}) {
+    TopicModel model(world.words, testing::params_with(K), 3);
+    BatchOptions options;
+    options.max_sweeps = 5;
+    learn_batch(model, options);
+    const TopicWordModel phi = model.topic_word_model();
+    const auto label = [&](simd::Kernel k) {
+      const simd::ScopedKernel scoped(k);
+      return label_with_frozen_model(phi, *world.words, {}, 4);
+    };
+    const MapLabels fast = label(kernel), portable = label(simd::Kernel::kPortable);
+    EXPECT_EQ(fast.word_labels, portable.word_labels) << "K " << K;
+    EXPECT_EQ(fast.cell_topic_counts, portable.cell_topic_counts) << "K " << K;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, FrozenKernelAgreement, testing::kVectorKernels, testing::kernel_param_name);
 
 TEST(FrozenLabeler, CountsMatchTheLabelsAndTheModelStaysFrozen) {
   const World world = testing::small_world(6, 3, 10, 30, 200);

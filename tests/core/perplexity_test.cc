@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/model/batch_learning.h"
+#include "tests/core/test_kernels.h"
 #include "tests/core/test_worlds.h"
 
 namespace curio {
@@ -134,6 +135,93 @@ TEST(Perplexity, BatchLearningConvergesToTheGeneratingModelsPerplexity) {
   std::sort(ratios.begin(), ratios.end());
   EXPECT_LT(ratios[2], 1.01) << "worst " << ratios.back();
 }
+
+// Topic perplexity's temporary labels follow Eq. 2 exactly: in a world with
+// counts small enough that leaving out a word's own label matters, the
+// frequencies of many draws for a counted cell (own labels left out) and an
+// unseen one match the conditional computed here in double, by a chi-square
+// test, on every kernel.
+class TemporaryLabels : public ::testing::TestWithParam<simd::Kernel> {};
+
+TEST_P(TemporaryLabels, FollowEquationTwo) {
+  const simd::Kernel kernel = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
+  const simd::ScopedKernel scoped(kernel);
+  // Four cells in a row; cells 0–2 are in the model, cell 3 is not.
+  const CellGrid grid = CellGrid::from_cells(4, 1, 4);
+  const std::vector<Word> w = {{0, 0, 0}, {1, 1, 1}, {2, 5, 0}, {1, 9, 2}, {2, 10, 3}, {0, 13, 1}, {2, 14, 2}};
+  const auto words = std::make_shared<CellWords>(grid, w, 3);
+  const auto params = params_with(3, 0.4, 0.3);
+  TopicModel model(words, params, 2);
+  for (CellId c = 0; c < 3; ++c) model.add_cell(c);
+  for (int s = 0; s < 10; ++s)
+    for (CellId c = 0; c < 3; ++c) model.refine_cell(c);
+  const int K = 3;
+  const double V = static_cast<double>(model.vocab_size());
+  for (CellId g : {CellId{0}, CellId{2}, CellId{3}}) {
+    const auto vocab = model.words().vocab_of(g);
+    const auto nbr = model.neighbourhood_topic_counts(g);
+    const bool counted = model.is_added(g);
+    constexpr int kDraws = 40000;
+    std::vector<std::vector<double>> seen(vocab.size(), std::vector<double>(K, 0.0));
+    std::vector<TopicLabel> z(vocab.size());
+    Rng rng(11);
+    for (int t = 0; t < kDraws; ++t) {
+      model.draw_temporary_labels(g, rng, z);
+      for (std::size_t i = 0; i < z.size(); ++i) seen[i][z[i]] += 1;
+    }
+    // Each word is its own multinomial; pool their statistics.
+    double stat = 0;
+    int df = 0;
+    for (std::size_t i = 0; i < vocab.size(); ++i) {
+      const int own = counted ? model.labels_of(g)[i] : -1;
+      std::vector<double> p(K);
+      double total = 0;
+      for (int k = 0; k < K; ++k) {
+        const int minus = k == own ? 1 : 0;
+        p[k] = (model.topic_word_count(k, vocab[i]) - minus + params.beta) * (nbr[k] - minus + params.alpha) /
+               (model.topic_count(k) - minus + V * params.beta);
+        total += p[k];
+      }
+      for (int k = 0; k < K; ++k) {
+        const double expected = kDraws * p[k] / total;
+        stat += (seen[i][k] - expected) * (seen[i][k] - expected) / expected;
+      }
+      df += K - 1;
+    }
+    // Upper 1e-4 quantile of chi-square(df) by Wilson–Hilferty.
+    const double critical = df * std::pow(1 - 2.0 / (9 * df) + 3.719 * std::sqrt(2.0 / (9 * df)), 3);
+    EXPECT_LT(stat, critical) << "cell " << g << (counted ? " (counted)" : " (unseen)");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, TemporaryLabels, ::testing::ValuesIn(simd::kAllKernels), testing::kernel_param_name);
+
+// Every vector kernel gives exactly the portable kernel's topic perplexity,
+// for cells in and out of the model and K in one block, several, and beyond
+// what the vector kernels handle.
+class TopicPerplexityKernels : public ::testing::TestWithParam<simd::Kernel> {};
+
+TEST_P(TopicPerplexityKernels, AgreeBitForBit) {
+  const simd::Kernel kernel = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
+  const World world = small_world(3, 4, 10, 40, 200);
+  for (int K : {3, 16, 17, 64, 70}) {
+    TopicModel model(world.words, params_with(K), 5);
+    for (CellId c = 0; c < 50; ++c) model.add_cell(c);
+    const auto scores = [&](simd::Kernel k) {
+      const simd::ScopedKernel scoped(k);
+      Rng rng(9);
+      std::vector<double> out;
+      for (CellId c : {CellId{0}, CellId{10}, CellId{49}, CellId{50}, CellId{77}, CellId{99}})
+        out.push_back(topic_perplexity(model, c, rng));
+      return out;
+    };
+    EXPECT_EQ(scores(kernel), scores(simd::Kernel::kPortable)) << "K " << K;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, TopicPerplexityKernels, testing::kVectorKernels, testing::kernel_param_name);
 
 }  // namespace
 }  // namespace curio

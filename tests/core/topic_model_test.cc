@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/model/batch_learning.h"
-#include "core/model/gibbs_kernel.h"
+#include "tests/core/test_kernels.h"
 #include "tests/core/test_worlds.h"
 
 namespace curio {
@@ -83,29 +83,36 @@ TEST(TopicModel, EmptyCellsAreHarmless) {
   EXPECT_EQ(model.num_added_words(), 2u);
 }
 
-// The vector kernel must give bit-identical labels to the portable one, for K
-// that fills one block, a partial block, and several blocks — learning and frozen.
-class KernelAgreement : public ::testing::TestWithParam<int> {};
+// Every vector kernel must give bit-identical labels to the portable one, for K
+// that fills one block, a partial block, several blocks and more than the
+// vector kernels handle — learning here, frozen labelling and topic perplexity
+// in their own tests.
+class KernelAgreement : public ::testing::TestWithParam<std::tuple<simd::Kernel, int>> {};
 
 TEST_P(KernelAgreement, VectorAndPortableKernelsAgreeBitForBit) {
-  if (!gibbs::vector_kernel_available()) GTEST_SKIP() << "this CPU has no AVX-512";
-  const int K = GetParam();
+  const auto [kernel, K] = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
   const World world = small_world(5, 4, 10, 40, 300);
-  const auto run = [&](bool vector) {
-    gibbs::set_vector_kernel_enabled(vector);
+  const auto run = [&, K = K](simd::Kernel k) {
+    const simd::ScopedKernel scoped(k);
     TopicModel model(world.words, params_with(K, 0.05, 0.02), 77);
     BatchOptions options;
     options.max_sweeps = 8;
     options.tolerance = 0;
     learn_batch(model, options);
-    gibbs::set_vector_kernel_enabled(true);
     model.check_invariants();
     return all_labels(model);
   };
-  EXPECT_EQ(run(true), run(false));
+  EXPECT_EQ(run(kernel), run(simd::Kernel::kPortable));
 }
 
-INSTANTIATE_TEST_SUITE_P(TopicCounts, KernelAgreement, ::testing::Values(1, 3, 16, 17, 40, 64, 65));
+std::string kernel_and_topics(const ::testing::TestParamInfo<std::tuple<simd::Kernel, int>>& p) {
+  return std::string(simd::kernel_name(std::get<0>(p.param))) + "_K" + std::to_string(std::get<1>(p.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(TopicCounts, KernelAgreement,
+                         ::testing::Combine(testing::kVectorKernels, ::testing::Values(1, 3, 8, 16, 17, 40, 64, 65)),
+                         kernel_and_topics);
 
 }  // namespace
 }  // namespace curio

@@ -13,6 +13,7 @@
 #include "core/io/checked_file.h"
 #include "core/world/texture_mosaic.h"
 #include "tests/core/test_data.h"
+#include "tests/core/test_kernels.h"
 
 namespace curio::features {
 namespace {
@@ -117,8 +118,13 @@ TEST(TextonFilterBank, BandsEqualTheWholeImage) {
   }
 }
 
-TEST(NearestCentre, VectorAndPortableSearchesAgree) {
-  if (!vector_search_available()) GTEST_SKIP() << "no AVX-512";
+// Every vector kernel finds exactly the portable kernel's centres, and those
+// are the true nearest ones.
+class NearestCentreKernels : public ::testing::TestWithParam<simd::Kernel> {};
+
+TEST_P(NearestCentreKernels, AgreeWithThePortableSearch) {
+  const simd::Kernel kernel = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
   const auto samples = texton_samples(photo()(cv::Rect(0, 0, 64, 40)).clone(), 1);
   std::vector<std::vector<float>> norm(kTextonDims);
   std::vector<const float*> ptrs;
@@ -128,10 +134,14 @@ TEST(NearestCentre, VectorAndPortableSearchesAgree) {
     ptrs.push_back(norm[d].data());
   }
   const auto search = t.search();
-  std::vector<std::uint16_t> fast(norm[0].size()), slow(norm[0].size());
-  nearest_euclidean(search.view(), ptrs.data(), fast.size(), fast.data());
-  nearest_euclidean_portable(search.view(), ptrs.data(), slow.size(), slow.data());
-  EXPECT_EQ(fast, slow);
+  const auto euclidean = [&](simd::Kernel k) {
+    const simd::ScopedKernel scoped(k);
+    std::vector<std::uint16_t> ids(norm[0].size());
+    nearest_euclidean(search.view(), ptrs.data(), ids.size(), ids.data());
+    return ids;
+  };
+  const auto fast = euclidean(kernel);
+  EXPECT_EQ(fast, euclidean(simd::Kernel::kPortable));
   // And both are the true nearest centre (checked in double precision where not a near tie).
   int checked = 0;
   for (std::size_t i = 0; i < fast.size(); i += 37, ++checked) {
@@ -158,11 +168,58 @@ TEST(NearestCentre, VectorAndPortableSearchesAgree) {
   EXPECT_GT(checked, 10);
 
   const auto desc = orb_descriptors(photo(), 300);
-  std::vector<std::uint16_t> h_fast(desc.size()), h_slow(desc.size());
-  nearest_hamming(dicts().orb.centres.front().data(), 5000, desc.front().data(), desc.size(), h_fast.data());
-  nearest_hamming_portable(dicts().orb.centres.front().data(), 5000, desc.front().data(), desc.size(), h_slow.data());
-  EXPECT_EQ(h_fast, h_slow);
+  const auto hamming = [&](simd::Kernel k) {
+    const simd::ScopedKernel scoped(k);
+    std::vector<std::uint16_t> ids(desc.size());
+    // 4999 centres: the portable search's last block of centres is partial.
+    nearest_hamming(dicts().orb.centres.front().data(), 4999, desc.front().data(), desc.size(), ids.data());
+    return ids;
+  };
+  EXPECT_EQ(hamming(kernel), hamming(simd::Kernel::kPortable));
 }
+
+// The whole extraction gives the same word ids on every kernel.
+TEST_P(NearestCentreKernels, GiveTheSameWords) {
+  const simd::Kernel kernel = GetParam();
+  CURIO_SKIP_UNLESS_SUPPORTED(kernel);
+  const auto words = [&](simd::Kernel k) {
+    const simd::ScopedKernel scoped(k);
+    std::vector<VocabId> ids;
+    for (const Word& w : extract_words(photo()(cv::Rect(0, 0, 160, 120)).clone(), dicts().view(), {}).words)
+      ids.push_back(w.vocab);
+    return ids;
+  };
+  EXPECT_EQ(words(kernel), words(simd::Kernel::kPortable));
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, NearestCentreKernels, testing::kVectorKernels, testing::kernel_param_name);
+
+// A sum that lands exactly halfway between two floats in double but not in
+// exact arithmetic: fmaf rounds it up, rounding the double sum would round it
+// down to even. The portable search computes in double where the target has
+// no FMA instruction, so it must notice and redo such sums; every kernel must
+// then prefer centre 0 (a tie, lower index) over centre 1.
+TEST(NearestCentre, HalfwaySumsRoundAsFmaDoes) {
+  constexpr int D = 17;
+  const float a = 1.0f + 2040 * 0x1p-23f, b = 1.0f - 4079 * 0x1p-24f;
+  const float x0 = a * 0x1p-24f;  // x0·b = 2^-24 + 67448·2^-71: above the tie by less than double's half ulp
+  std::vector<float> neg2(2 * D, 0.0f), norms = {1.0f + 0x1p-23f, 1.0f};
+  neg2[D] = b;  // centre 1: 1 + x0·b rounded once is 1 + 2^-23, equal to centre 0
+  ASSERT_EQ(std::fmaf(x0, b, 1.0f), 1.0f + 0x1p-23f);
+  ASSERT_EQ(static_cast<float>(static_cast<double>(x0) * b + 1.0), 1.0f);  // double rounding differs
+  std::vector<std::vector<float>> dims(D, std::vector<float>(20, 0.0f));
+  dims[0].assign(20, x0);
+  std::vector<const float*> ptrs;
+  for (const auto& d : dims) ptrs.push_back(d.data());
+  for (simd::Kernel k : simd::supported_kernels()) {
+    const simd::ScopedKernel scoped(k);
+    std::vector<std::uint16_t> ids(20, 9);
+    nearest_euclidean({2, D, neg2.data(), norms.data()}, ptrs.data(), ids.size(), ids.data());
+    EXPECT_EQ(ids, std::vector<std::uint16_t>(20, 0)) << simd::kernel_name(k);
+  }
+}
+
+
 
 TEST(VocabularyTraining, IsReproducibleFromItsSeed) {
   const std::vector<cv::Mat> images = {photo()(cv::Rect(0, 0, 120, 100)).clone()};
