@@ -4,8 +4,8 @@
 #include <ctime>
 
 #include "core/eval/mutual_information.h"
-#include "core/model/gibbs_kernel.h"
 #include "core/render/palette.h"
+#include "core/simd/kernel_choice.h"
 #include "core/util/version.h"
 
 namespace curio {
@@ -75,7 +75,7 @@ RunReport make_run_report(const Exploration& run, const RunSettings& settings, c
     r.topic_colours.push_back(hex(label_colour(aligned_colour_index(k, e.colour_of_topic))));
   }
   r.curio_version = curio_version();
-  r.kernel = gibbs::vector_kernel_enabled() ? "avx512" : "portable";
+  r.kernel = simd::active_kernel_name();
   r.labelling = e.map;
   return r;
 }

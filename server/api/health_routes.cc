@@ -1,6 +1,6 @@
 #include "server/api/health_routes.h"
 
-#include "core/model/gibbs_kernel.h"
+#include "core/simd/kernel_choice.h"
 #include "core/util/version.h"
 
 namespace curio::server {
@@ -24,7 +24,7 @@ void add_health_routes(Router& router, MapCatalog& maps, SessionService& session
                                             {"maps", maps.list().size()},
                                             {"sessions_restored", sessions.restored()},
                                             {"version", curio_version()},
-                                            {"kernel", gibbs::vector_kernel_enabled() ? "avx512" : "portable"}});
+                                            {"kernel", simd::active_kernel_name()}});
   });
   router.add(http::verb::get, "/api/metrics", [&maps, &sessions, hub, &http](const Request&, const RouteMatch&) {
     std::string out;

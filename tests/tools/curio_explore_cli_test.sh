@@ -33,6 +33,15 @@ cut -d, -f1-7 "$out/e/path.csv" >"$out/p1"
 cut -d, -f1-7 "$out/e2/path.csv" >"$out/p2"
 cmp "$out/p1" "$out/p2" || { echo "budget-mode runs differ"; exit 1; }
 
+# And on the portable kernel (words, refinement, planning and labelling): the
+# same path and the same model, with the kernel in the summary.
+"$curio" explore --map "$map" -K 4 --steps 30 --budget 20000 --seed 7 --no-batch --out "$out/e3" --kernel portable \
+  >/dev/null 2>&1
+cut -d, -f1-7 "$out/e3/path.csv" >"$out/p3"
+cmp "$out/p1" "$out/p3" || { echo "the portable kernel took another path"; exit 1; }
+cmp "$out/e2/model.curio" "$out/e3/model.curio" || { echo "the portable kernel learned another model"; exit 1; }
+grep -q '"kernel": "portable"' "$out/e3/summary.json" || { echo "summary lacks the kernel"; exit 1; }
+
 if "$curio" explore --map "$map" --planner teleport --out "$out/x" 2>"$out/err"; then echo "accepted a bad planner"; exit 1; fi
 grep -q "topic-perplexity" "$out/err" || { cat "$out/err"; exit 1; }
 if "$curio" explore --map "$map" --param min_d2=0 --out "$out/x" 2>"$out/err"; then echo "accepted min_d2=0"; exit 1; fi

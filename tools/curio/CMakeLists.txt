@@ -1,6 +1,7 @@
 # The `curio` command line: adapters from flags and files to the core library.
 add_executable(curio
   main.cc
+  kernel_option.cc
   world_options.cc
   world_command.cc
   demo_command.cc

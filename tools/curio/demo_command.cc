@@ -15,6 +15,7 @@
 #include "core/explore/run_parameters.h"
 #include "core/io/atomic_file.h"
 #include "json/json_text.h"
+#include "core/simd/kernel_choice.h"
 #include "tools/curio/commands.h"
 #include "tools/curio/parameter_flags.h"
 #include "tools/curio/label_image.h"
@@ -76,6 +77,7 @@ void run_demo(const DemoOptions& o) {
       {"model", {{"K", model_params.num_topics}, {"alpha", model_params.alpha}, {"beta", model_params.beta},
                  {"delta", model_params.delta}}},
       {"seed", o.seed},
+      {"kernel", simd::active_kernel_name()},
       {"sweeps", report.sweeps},
       {"converged", report.converged},
       {"token_updates", model.token_updates()},

@@ -5,11 +5,13 @@
 
 #include "core/util/allocator_tuning.h"
 #include "tools/curio/commands.h"
+#include "tools/curio/kernel_option.h"
 
 int main(int argc, char** argv) {
   curio::keep_large_allocations_in_heap();
   CLI::App app{"Curio: curiosity-driven exploration and terrain topic models"};
   app.require_subcommand(1);
+  curio::cli::add_kernel_option(app);
   curio::cli::register_world_command(app);
   curio::cli::register_demo_command(app);
   curio::cli::register_vocab_command(app);

@@ -12,6 +12,7 @@
 #include "core/io/atomic_file.h"
 #include "json/json_text.h"
 #include "json/parameters_json.h"
+#include "core/simd/kernel_choice.h"
 #include "tools/curio/commands.h"
 #include "tools/curio/explore_options.h"
 #include "tools/curio/map_words.h"
@@ -132,8 +133,8 @@ void run(const SweepCommand& o) {
   for (const char* per_job : {"planner", "planner_params", "steps", "seed", "start"}) shared.erase(per_job);
   nlohmann::json info = {{"maps", o.maps}, {"labels", o.labels}, {"planners", o.planners}, {"lengths", o.lengths},
                          {"restarts", o.restarts}, {"seed", o.seed}, {"shard", o.shard}, {"jobs", jobs.size()},
-                         {"threads", o.threads}, {"seconds", seconds}, {"parameters", shared},
-                         {"planner_params", planner_params}};
+                         {"threads", o.threads}, {"kernel", simd::active_kernel_name()}, {"seconds", seconds},
+                         {"parameters", shared}, {"planner_params", planner_params}};
   write_file_atomically(o.out + "/" + table_name.substr(0, table_name.size() - 4) + ".json", json::json_text(info, 2) + "\n");
   std::printf("%zu runs (%zu rows) in %.1fs; wrote %s/%s%s\n", jobs.size(), results.size(), seconds, o.out.c_str(),
               table_name.c_str(), o.shard.empty() ? " and mi_vs_{truth,batch}.{png,svg}" : "");

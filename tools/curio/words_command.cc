@@ -14,6 +14,7 @@
 #include "core/model/frozen_labeler.h"
 #include "core/io/atomic_file.h"
 #include "json/json_text.h"
+#include "core/simd/kernel_choice.h"
 #include "tools/curio/commands.h"
 #include "tools/curio/label_image.h"
 #include "core/explore/run_parameters.h"
@@ -47,6 +48,7 @@ void run_words(const WordsOptions& o) {
   summary["map"] = {{"path", o.map}, {"width", map.bgr.cols}, {"height", map.bgr.rows},
                     {"format", to_string(map.format)}, {"channels", map.source_channels},
                     {"depth_bits", map.source_depth_bits}};
+  summary["kernel"] = simd::active_kernel_name();
   summary["cell_px"] = cell_px;
   summary["cells"] = grid.num_cells();
   summary["words"] = words->num_words();
