@@ -3,7 +3,7 @@ add_executable(curio_bench_topic_model topic_model_bench.cc reference_sampler.cc
 target_link_libraries(curio_bench_topic_model PRIVATE curio_core benchmark::benchmark)
 target_compile_options(curio_bench_topic_model PRIVATE ${CURIO_WARNINGS})
 
-add_executable(curio_bench_words words_bench.cc)
+add_executable(curio_bench_words words_bench.cc reference_words.cc)
 target_link_libraries(curio_bench_words PRIVATE curio_core benchmark::benchmark)
 target_compile_options(curio_bench_words PRIVATE ${CURIO_WARNINGS})
 target_compile_definitions(curio_bench_words PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,11 +1,13 @@
 // An exploration run at the paper's scale: 80 steps in budget mode (1 M token
 // updates per step) on a 1024×1024-pixel map of ≈3 M words (64×64 cells of 16
-// px), then the full-map labelling and its evaluation, with Z_b already cached.
+// px), then the full-map labelling and its evaluation, with Z_b already cached;
+// once per kernel (kernel:avx512|avx2|portable).
 // Run: build/bench/curio_bench_exploration --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 
+#include "bench/kernel_benchmarks.h"
 #include "core/explore/exploration.h"
 #include "core/explore/run_evaluation.h"
 #include "core/world/generative_world.h"
@@ -72,7 +74,10 @@ void BM_ExplorationRun(benchmark::State& state) {
   state.counters["plan_ms_p99"] = plan_ms[plan_ms.size() * 99 / 100];
   state.counters["map_words"] = static_cast<double>(f.world.words->num_words());
 }
-BENCHMARK(BM_ExplorationRun)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2);
+const bool kExplorationRuns =
+    (register_per_kernel("BM_ExplorationRun", BM_ExplorationRun,
+                         [](auto* b) { b->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2); }),
+     true);
 
 }  // namespace
 }  // namespace curio::bench

@@ -1,6 +1,8 @@
 // Sampler throughput, convergence and labelling cost on the reference
-// world: 64×64 cells × 400 words, 8 planted topics, V = 1000 or 6000.
+// world: 64×64 cells × 400 words, 8 planted topics, V = 1000 or 6000. The
+// kernels' benchmarks run once per kernel (kernel:avx512|avx2|portable).
 // Run: build/bench/curio_bench_topic_model --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//        --benchmark_enable_random_interleaving=true
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -9,11 +11,11 @@
 #include <memory>
 #include <thread>
 
+#include "bench/kernel_benchmarks.h"
 #include "bench/reference_sampler.h"
 #include "core/model/batch_learning.h"
 #include "core/model/continuous_refiner.h"
 #include "core/model/frozen_labeler.h"
-#include "core/model/gibbs_kernel.h"
 #include "core/model/perplexity.h"
 #include "core/world/generative_world.h"
 
@@ -66,11 +68,10 @@ void BM_ReferenceSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceSweep)->ArgName("V")->Arg(1000)->Arg(6000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// Args: K, V, vector kernel (1) or portable (0).
+// Args: K, V; once per kernel.
 void BM_GibbsSweep(benchmark::State& state) {
   const int K = static_cast<int>(state.range(0));
   const World& world = reference_world(static_cast<std::size_t>(state.range(1)));
-  gibbs::set_vector_kernel_enabled(state.range(2) != 0);
   TopicModel model(world.words, model_params(K), 1);
   for (CellId c = 0; c < world.grid.num_cells(); ++c) model.add_cell(c);
   std::vector<CellId> cells(world.grid.num_cells());
@@ -78,20 +79,45 @@ void BM_GibbsSweep(benchmark::State& state) {
   for (int warm = 0; warm < 3; ++warm) sweep_cells(model, cells);
   std::uint64_t tokens = 0;
   for (auto _ : state) tokens += sweep_cells(model, cells);
-  gibbs::set_vector_kernel_enabled(true);
   state.SetItemsProcessed(static_cast<std::int64_t>(tokens));
   state.counters["bytes_per_word"] =
       static_cast<double>(model.memory_bytes()) / static_cast<double>(world.words->num_words());
 }
-BENCHMARK(BM_GibbsSweep)
-    ->ArgNames({"K", "V", "simd"})
-    ->Args({16, 1000, 1})
-    ->Args({16, 6000, 1})
-    ->Args({64, 1000, 1})
-    ->Args({64, 6000, 1})
-    ->Args({16, 6000, 0})
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+const bool kGibbsSweeps = (register_per_kernel("BM_GibbsSweep", BM_GibbsSweep,
+                                               [](auto* b) {
+                                                 b->ArgNames({"K", "V"})
+                                                     ->Args({16, 1000})
+                                                     ->Args({16, 6000})
+                                                     ->Args({64, 1000})
+                                                     ->Args({64, 6000})
+                                                     ->Unit(benchmark::kMillisecond)
+                                                     ->MinTime(2.0);
+                                               }),
+                           true);
+
+// Topic perplexity (Eq. 8) of every cell of the reference world after a few
+// sweeps: what the curious planner and the viewers pay per candidate cell.
+void BM_TopicPerplexity(benchmark::State& state) {
+  const World& world = reference_world(6000);
+  TopicModel model(world.words, model_params(static_cast<int>(state.range(0))), 1);
+  for (CellId c = 0; c < world.grid.num_cells(); c += 2) model.add_cell(c);  // half seen, half not
+  std::vector<CellId> cells;
+  for (CellId c = 0; c < world.grid.num_cells(); ++c)
+    if (model.is_added(c)) cells.push_back(c);
+  for (int warm = 0; warm < 3; ++warm) sweep_cells(model, cells);
+  const std::vector<double> path_topics = path_topic_distribution(model);
+  Rng rng(4);
+  double sum = 0;
+  for (auto _ : state)
+    for (CellId c = 0; c < world.grid.num_cells(); ++c) sum += topic_perplexity(model, c, path_topics, rng);
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * world.words->num_words()));
+}
+const bool kTopicPerplexity = (register_per_kernel("BM_TopicPerplexity", BM_TopicPerplexity,
+                                                   [](auto* b) {
+                                                     b->ArgName("K")->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
+                                                   }),
+                               true);
 
 // Quality at equal work: word perplexity after S batch sweeps relative to the
 // generating model's perplexity on the same words, computed through the same
@@ -138,7 +164,10 @@ void BM_FrozenLabelling(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(tokens));
   state.counters["map_words"] = static_cast<double>(world.words->num_words());
 }
-BENCHMARK(BM_FrozenLabelling)->ArgName("K")->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+const bool kFrozenLabelling =
+    (register_per_kernel("BM_FrozenLabelling", BM_FrozenLabelling,
+                         [](auto* b) { b->ArgName("K")->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond)->MinTime(2.0); }),
+     true);
 
 // How long adding an observation waits while refinement runs in the background
 // (Algorithm 1's loop). The bound is 1 ms; reported as p50/p99/max µs.
