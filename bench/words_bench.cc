@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <opencv2/core.hpp>
 #include <stdexcept>
 
 #include "bench/kernel_benchmarks.h"
@@ -185,9 +186,12 @@ BENCHMARK(BM_ReferenceOrbSearch)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 }  // namespace
 }  // namespace curio::bench
 
-// As the curio programs do at start-up (core/util/allocator_tuning.h).
+// As the curio programs do at start-up (core/util/allocator_tuning.h); and one
+// thread for OpenCV too, so CPU time counts all the work (the brute-force
+// matcher would otherwise run on OpenCV's pool, outside this thread's clock).
 int main(int argc, char** argv) {
   curio::keep_large_allocations_in_heap();
+  cv::setNumThreads(1);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
