@@ -59,14 +59,22 @@ TopicModelParams model_params(int K) {
   return p;
 }
 
+// Args: K, V — the same-run denominator of BM_GibbsSweep with the same arguments.
 void BM_ReferenceSweep(benchmark::State& state) {
-  const World& world = reference_world(static_cast<std::size_t>(state.range(0)));
-  ReferenceSampler sampler(world, 16, 0.1, 0.1, 1);
+  const World& world = reference_world(static_cast<std::size_t>(state.range(1)));
+  ReferenceSampler sampler(world, static_cast<int>(state.range(0)), 0.1, 0.1, 1);
   std::uint64_t tokens = 0;
   for (auto _ : state) tokens += sampler.sweep();
   state.SetItemsProcessed(static_cast<std::int64_t>(tokens));
 }
-BENCHMARK(BM_ReferenceSweep)->ArgName("V")->Arg(1000)->Arg(6000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ReferenceSweep)
+    ->ArgNames({"K", "V"})
+    ->Args({16, 1000})
+    ->Args({16, 6000})
+    ->Args({64, 1000})
+    ->Args({64, 6000})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 // Args: K, V; once per kernel.
 void BM_GibbsSweep(benchmark::State& state) {
