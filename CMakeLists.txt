@@ -28,6 +28,7 @@ find_package(CLI11 CONFIG QUIET)
 add_subdirectory(core)
 add_subdirectory(tools/curio)
 add_subdirectory(server)
+add_subdirectory(tools/load)
 
 if(CURIO_BUILD_TESTS)
   enable_testing()
