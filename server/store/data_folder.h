@@ -17,9 +17,9 @@ struct DataFolder {
 };
 
 // Creates the folders and removes what a crash or a full disk left behind:
-// the scratch folder's contents and every "*.tmp" file under maps/ and
-// sessions/. Returns how many files it removed. Throws std::runtime_error
-// naming the folder if it cannot be created or read.
+// the scratch folder's contents and every "*.tmp" file under maps/,
+// sessions/ and cache/. Returns how many files it removed. Throws
+// std::runtime_error naming the folder or file it cannot create, read or remove.
 std::size_t prepare_data_folder(const DataFolder& folder);
 
 }  // namespace curio::server

@@ -1,6 +1,7 @@
 #include "server/store/database.h"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -15,6 +16,14 @@ Database::Database(const fs::path& data_dir) : dir_(data_dir), file_(data_dir / 
   if (ec)
     throw StoreError(StoreError::Cause::kUnavailable,
                      "cannot create the data folder " + dir_.string() + ": " + ec.message());
+  // SQLite would open a store on a read-only folder read-only, and the first
+  // write would fail later, far from the cause: refuse here, naming it.
+  if (::access(dir_.c_str(), W_OK) != 0) {
+    const int error = errno;
+    throw StoreError(StoreError::Cause::kReadOnly, "the data folder " + dir_.string() + " cannot be written: " +
+                                                       std::strerror(error) +
+                                                       " (the server needs a writable data folder: --data)");
+  }
   const int rc = sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                                  nullptr);
   if (rc != SQLITE_OK) {
@@ -26,6 +35,12 @@ Database::Database(const fs::path& data_dir) : dir_(data_dir), file_(data_dir / 
                      "cannot open the store " + file_.string() + ": " +
                          (os_error ? std::strerror(os_error) : sqlite3_errstr(rc)) +
                          (denied ? " (the data folder must be writable by this user)" : ""));
+  }
+  if (sqlite3_db_readonly(db_, "main") == 1) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw StoreError(StoreError::Cause::kReadOnly,
+                     "the store " + file_.string() + " can only be read (the file must be writable by this user)");
   }
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, 5000);

@@ -84,6 +84,19 @@ TEST_F(StoreTest, AStartRemovesWhatACrashLeftAndFailsMapsWithoutAnImage) {
   EXPECT_TRUE(store_->maps.get(kept.id)->has_labels);
 }
 
+// A kill while the batch-labelling cache was written (save_checked_file's
+// "*.tmp") left the temporary behind for good: cache/ was not cleaned.
+TEST_F(StoreTest, AStartRemovesAHalfWrittenCacheEntry) {
+  store_.reset();
+  const auto entry = dir_ / "cache" / "zb-0123-K4-seed1.labels";
+  std::ofstream(entry.string() + ".tmp") << "half";
+  std::ofstream(entry) << "whole";
+  open();
+  EXPECT_EQ(store_->cleaned, 1u);
+  EXPECT_FALSE(std::filesystem::exists(entry.string() + ".tmp"));
+  EXPECT_TRUE(std::filesystem::exists(entry));  // a finished entry stays
+}
+
 TEST_F(StoreTest, LabelsAreReplacedWholeOrNotAtAll) {
   auto image = memory_upload("image");
   const MapRecord r = store_->maps.add("m", 10, 10, "PNG", *image);
