@@ -12,6 +12,7 @@ packages=(
 )
 if [ "${1:-}" = "--test" ]; then
   packages+=(chromium)
+  packages+=(curl jq)  # scripts/faults/ drives the server's binary with them
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi

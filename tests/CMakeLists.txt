@@ -38,6 +38,21 @@ endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_manager_test.cc server/stream_test.cc server/hardening_test.cc server/store_test.cc)
 
+# Faults against the server's binary (scripts/faults/): kill -9 during an
+# upload, an extraction, stepping and results; a full disk; a read-only folder;
+# a busy port. Alone (it times kills and mounts tmpfs, so it runs as root, as CI
+# does). CURIO_FAULTS_KNOWN names the checks of known, reported defects: they
+# print XFAIL, and fail the test once they pass (drop them from the list then).
+add_test(NAME server_faults COMMAND ${PROJECT_SOURCE_DIR}/scripts/faults/run.sh --build ${CMAKE_BINARY_DIR})
+set_tests_properties(server_faults PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS "faults;serial"
+  ENVIRONMENT "CURIO_FAULTS_KNOWN=kill-results/not-wedged kill-results/served kill-results/results-summary kill-results/results-path full-disk/starts-when-full")
+# curio-load for 10 s (2 sessions x 2 viewers at the default budget and period)
+# so it keeps working; alone, as it reads the clock.
+add_test(NAME curio_load_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/curio_load_smoke_test.sh $<TARGET_FILE:curio-load>
+    $<TARGET_FILE:curio-server> $<TARGET_FILE:curio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(curio_load_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS "load;serial")
+
 # The web client (web/): its pure logic under Node, and end-to-end in Debian's
 # Chromium through playwright-core (tests/web/README.md). Node is required:
 # a browser test that silently disappears would be a test that cannot fail.
