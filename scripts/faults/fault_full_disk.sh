@@ -50,7 +50,7 @@ fault_full_disk() {
   status="$(api POST "/api/maps?name=no-room" --data-binary "@$(map_file small)")"
   check_eq full-disk/still-refuses "POST of the small map while full" 507 "$status"
   check_eq full-disk/lists-maps "maps listed on the full disk" "$SMALL_ID" "$(get_json /api/maps | jq -r '[.maps[].id] | join(",")')"
-  kill -TERM "$SERVER_PID"; wait "$SERVER_PID"; status=$?
+  own_kill TERM "$SERVER_PID"; wait "$SERVER_PID"; status=$?
   check_eq full-disk/stops-cleanly "exit status of a SIGTERM on the full disk ($(tail -1 "$SERVER_LOG"))" 0 "$status"
   # A start on a full disk with nothing to clean; it extracts the words again.
   start_server "$data" && { wait_until 30 extracted_or_dead "$data"; sleep 0.5; server_alive; }

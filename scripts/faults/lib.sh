@@ -32,9 +32,16 @@ check_eq() {  # check_eq NAME WHAT EXPECTED SEEN
 note() { echo "  .. $*"; }
 die() { echo "FAIL setup: $*"; FAULTS_FAILED=$((FAULTS_FAILED + 1)); exit 1; }
 
+# Signals PID only while it is still this shell's child: a pid that ended and
+# was reaped may since belong to someone else.
+own_kill() {  # own_kill SIGNAL PID
+  [ "$(awk '{print $4}' "/proc/$2/stat" 2>/dev/null)" = "$$" ] && kill "-$1" "$2" 2>/dev/null
+  return 0
+}
+
 faults_cleanup() {
   local pid m
-  for pid in "${FAULTS_PIDS[@]}"; do kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null; done
+  for pid in "${FAULTS_PIDS[@]}"; do own_kill KILL "$pid"; wait "$pid" 2>/dev/null; done
   for m in "${FAULTS_MOUNTS[@]}"; do umount -l "$m" 2>/dev/null; done
   [ -n "${FAULTS_WORK:-}" ] && [ -z "${CURIO_FAULTS_KEEP:-}" ] && rm -rf "$FAULTS_WORK"
   return 0
@@ -80,8 +87,14 @@ server_alive() { [ -r "/proc/$SERVER_PID/status" ] && ! grep -q '^State:[[:space
 re_extracted() {  # re_extracted DATA-DIR MAP-ID
   [ "$(stat -c %Y "$1/maps/$2/preview.jpg" 2>/dev/null || echo 0)" -ge "$SERVER_STARTED_AT" ]
 }
-kill9_server() { kill -9 "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null; return 0; }
-stop_server() { kill -TERM "$SERVER_PID" 2>/dev/null; wait_until 20 bash -c "! kill -0 $SERVER_PID 2>/dev/null" || kill -9 "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null; return 0; }
+kill9_server() { own_kill KILL "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null; return 0; }
+stop_server() {
+  own_kill TERM "$SERVER_PID"
+  wait_until 20 server_gone || own_kill KILL "$SERVER_PID"
+  wait "$SERVER_PID" 2>/dev/null
+  return 0
+}
+server_gone() { ! server_alive; }
 
 # HTTP: api METHOD PATH [curl args...] prints the status; body prints the
 # answer's body (a file, so it outlives the $(...) that api runs in).

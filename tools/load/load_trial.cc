@@ -22,17 +22,28 @@ struct Running {
 // Recounts late steps from one viewer's step frames, with the server's rule:
 // step k is due at d_k (the resume for the first), late when it is published
 // after d_k + period + tolerance; the next is due at the end of the slot, or at
-// once after a late step. -1 if a frame is missing (dropped or lost).
-std::int64_t late_from_frames(const std::vector<StepSeen>& frames, std::int64_t resumed_us, int period_ms) {
+// once after a late step. Also each step's time from due to published (waiting
+// for a worker included), by when it was due. late is -1 if a frame is missing
+// (dropped or lost).
+struct Recount {
+  std::int64_t late = 0;
+  std::vector<std::pair<double, double>> step_ms;  // (seconds since the resume, due -> published)
+};
+Recount recount_from_frames(const std::vector<StepSeen>& frames, std::int64_t resumed_us, int period_ms) {
   const std::int64_t period = period_ms * 1000LL, tolerance = std::max<std::int64_t>(2000, period / 20);
-  std::int64_t due = resumed_us, late = 0;
+  Recount r;
+  std::int64_t due = resumed_us;
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (frames[i].step != static_cast<std::int64_t>(i) || frames[i].sent_us < 0) return -1;
+    if (frames[i].step != static_cast<std::int64_t>(i) || frames[i].sent_us < 0) {
+      r.late = -1;
+      return r;
+    }
     const std::int64_t slot_end = due + period;
-    if (frames[i].sent_us > slot_end + tolerance) ++late;
+    if (frames[i].sent_us > slot_end + tolerance) ++r.late;
+    r.step_ms.emplace_back(static_cast<double>(due - resumed_us) / 1e6, static_cast<double>(frames[i].sent_us - due) / 1e3);
     due = std::max(frames[i].sent_us, slot_end);
   }
-  return late;
+  return r;
 }
 
 }  // namespace
@@ -52,6 +63,7 @@ TrialFigures run_trial(const LoopbackAddress& server, const TrialConfig& c) {
   };
   // Enough steps for the whole trial, so none finishes early.
   const auto steps = static_cast<int>(std::min(100000.0, c.duration_s * 1000.0 / c.period_ms + 100));
+  if (c.server_pid > 0) f.rss_before_kib = resident_kib(c.server_pid).value_or(-1);
   std::vector<Running> sessions;
   for (int i = 0; i < c.sessions; ++i) {
     nlohmann::json request = {{"map_id", c.map_id}, {"steps", steps},       {"budget", c.budget},
@@ -125,16 +137,29 @@ TrialFigures run_trial(const LoopbackAddress& server, const TrialConfig& c) {
   ViewerTally t = viewers.take();
   all_latency.insert(all_latency.end(), t.latency_ms.begin(), t.latency_ms.end());
   f.late_from_frames = 0;
+  std::vector<double> first, last;
+  const double window = std::min(60.0, f.seconds / 2);
   for (const auto& s : sessions) {
-    const std::int64_t n = late_from_frames(viewers.steps_of(s.id), s.resumed_us, c.period_ms);
-    f.late_from_frames = n < 0 || f.late_from_frames < 0 ? -1 : f.late_from_frames + n;
+    const Recount r = recount_from_frames(viewers.steps_of(s.id), s.resumed_us, c.period_ms);
+    f.late_from_frames = r.late < 0 || f.late_from_frames < 0 ? -1 : f.late_from_frames + r.late;
+    for (const auto& [at, ms] : r.step_ms) {
+      if (at < window) first.push_back(ms);
+      if (at >= f.seconds - window) last.push_back(ms);
+    }
   }
+  f.step_ms_first = percentiles(std::move(first));
+  f.step_ms_last = percentiles(std::move(last));
+  f.step_window_s = window;
   viewers.close_all();
   f.step_frames = t.step_frames;
   f.dropped = t.dropped;
   f.ws_errors = t.errors;
   f.delivery_ms = percentiles(std::move(all_latency));
   for (const auto& s : sessions) call("DELETE", "/api/sessions/" + std::to_string(s.id));
+  if (c.server_pid > 0) {
+    std::this_thread::sleep_for(std::chrono::seconds(1));  // steps in flight end, their memory goes
+    f.rss_after_kib = resident_kib(c.server_pid).value_or(-1);
+  }
   return f;
 }
 

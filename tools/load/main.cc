@@ -143,10 +143,14 @@ int main(int argc, char** argv) {
       address = *parsed;
     }
     config.server_pid = server_pid;
+    if (config.map_id == 0) {
+      const TimeBound upload_bound(300, started.get());  // its upload and word extraction
+      config.map_id = upload_map(address, map, labels);
+    }
+    // Each trial: its time, plus 45 s at most to create and connect, and to clean up.
     const int trials = find_capacity ? 2 * static_cast<int>(std::ceil(std::log2(max_n))) + 2 : 1;
-    const double per_trial = (find_capacity ? trial_s : config.duration_s) + 45;  // + set-up and clean-up
-    TimeBound bound(300 + trials * per_trial, started.get());  // 300: the map's upload and extraction
-    if (config.map_id == 0) config.map_id = upload_map(address, map, labels);
+    const double per_trial = (find_capacity ? trial_s : config.duration_s) + 45;
+    const TimeBound bound(trials * per_trial, started.get());
     std::printf("map %lld; budget %llu token updates per step, period %d ms, %d viewers per session\n",
                 static_cast<long long>(config.map_id), static_cast<unsigned long long>(config.budget), config.period_ms,
                 config.viewers);

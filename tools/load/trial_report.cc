@@ -53,9 +53,16 @@ std::string final_report(const TrialFigures& f) {
                                  : std::string("; not recounted from frames (some were dropped)\n");
   out += format("  delivery latency: p50 %.2f ms, p99 %.2f ms, max %.2f ms over %llu step frames\n", f.delivery_ms.p50,
                 f.delivery_ms.p99, f.delivery_ms.max, static_cast<unsigned long long>(f.step_frames));
+  if (f.step_ms_first.count > 0 && f.step_ms_last.count > 0)
+    out += format("  step time, due to published: first %.0f s p50 %.1f ms p99 %.1f ms; last %.0f s p50 %.1f ms p99 %.1f ms\n",
+                  f.step_window_s, f.step_ms_first.p50, f.step_ms_first.p99, f.step_window_s, f.step_ms_last.p50,
+                  f.step_ms_last.p99);
   out += format("  dropped frames: %llu; errors: %llu HTTP, %llu WebSocket\n", static_cast<unsigned long long>(f.dropped),
                 static_cast<unsigned long long>(f.http_errors), static_cast<unsigned long long>(f.ws_errors));
   if (!f.rss_kib.empty()) out += "  " + rss_summary(f.rss_kib, std::min(60.0, f.seconds / 4)) + "\n";
+  if (f.rss_before_kib > 0 && f.rss_after_kib > 0)
+    out += format("  server RSS before the sessions %s, after they were deleted %s\n", mib(f.rss_before_kib).c_str(),
+                  mib(f.rss_after_kib).c_str());
   return out;
 }
 

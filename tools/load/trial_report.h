@@ -25,8 +25,13 @@ struct TrialFigures {
   std::uint64_t late = 0;         // the sessions' late_steps counters
   std::int64_t late_from_frames = -1;  // recounted from step frames; -1: frames were missing
   Percentiles delivery_ms;
+  // A step's time from due to published (queueing for a worker included), from
+  // the first viewers' frames: in the first and the last window of the trial.
+  Percentiles step_ms_first, step_ms_last;
+  double step_window_s = 0;
   std::uint64_t step_frames = 0, dropped = 0;
   std::uint64_t http_errors = 0, ws_errors = 0;
+  long rss_before_kib = -1, rss_after_kib = -1;  // before the sessions were created, after they were deleted
   std::vector<std::pair<double, long>> rss_kib;  // (seconds since start, VmRSS), every second; empty: unknown
   double late_fraction() const { return steps ? static_cast<double>(late) / static_cast<double>(steps) : 0.0; }
   std::uint64_t errors() const { return http_errors + ws_errors; }
