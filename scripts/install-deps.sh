@@ -14,8 +14,8 @@ packages=(
 )
 if [ "${1:-}" = "--test" ]; then
   # clang with its sanitizer and libFuzzer runtimes (scripts/sanitize.sh), the
-  # symbolizer for readable reports.
-  packages+=(chromium clang libclang-rt-14-dev llvm-14)
+  # symbolizer for readable reports; jq for scripts/faults/, which drives the server's binary.
+  packages+=(chromium clang libclang-rt-14-dev llvm-14 jq)
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi

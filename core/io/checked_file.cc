@@ -1,5 +1,7 @@
 #include "core/io/checked_file.h"
 
+#include "core/io/atomic_file.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +9,7 @@
 #include <fstream>
 #include <istream>
 #include <ostream>
+#include <sstream>
 
 namespace curio {
 namespace {
@@ -109,15 +112,12 @@ CheckedFile read_checked(std::istream& in, const std::string& kind, int version,
 }
 
 void save_checked_file(const std::string& path, const CheckedFile& file) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-    write_checked(out, file);
-    out.flush();
-    if (!out) throw std::runtime_error("failed writing '" + tmp + "'");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot move '" + tmp + "' into place");
+  // Through write_file_atomically: fsynced before the rename (a crash leaves the
+  // old file or the new one, never a torn one) and a full disk is reported as
+  // std::system_error(ENOSPC), which the server answers with 507.
+  std::ostringstream out(std::ios::binary);
+  write_checked(out, file);
+  write_file_atomically(path, std::move(out).str());
 }
 
 CheckedFile load_checked_file(const std::string& path, const std::string& kind, int version,

@@ -5,6 +5,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <system_error>
+
 #include "core/features/word_extractor.h"
 #include "core/io/atomic_file.h"
 #include "json/json_text.h"
@@ -161,9 +163,16 @@ void MapCatalog::extract(std::int64_t id) {
     });
     auto words = std::make_shared<const CellWords>(CellGrid(image.bgr.cols, image.bgr.rows, limits_.cell_px),
                                                    extracted.words, extracted.layout.size());
-    write_image(store_.thumbnail_path(id), scaled_to(image.bgr, 256));
-    // What the browser draws under a run: any format (TIFF too), at most 2048 px.
-    write_image(store_.preview_path(id), scaled_to(image.bgr, 2048), {cv::IMWRITE_JPEG_QUALITY, 90});
+    // The pictures are the map's conveniences, not the map: a disk too full to
+    // write them must not mark a good map failed (failed maps are never
+    // retried), so the map is ready without them and the next start redraws them.
+    try {
+      write_image(store_.thumbnail_path(id), scaled_to(image.bgr, 256));
+      // What the browser draws under a run: any format (TIFF too), at most 2048 px.
+      write_image(store_.preview_path(id), scaled_to(image.bgr, 2048), {cv::IMWRITE_JPEG_QUALITY, 90});
+    } catch (const std::system_error& e) {
+      log_error("maps", "map " + std::to_string(id) + "'s thumbnail or preview could not be written: " + e.what());
+    }
     nlohmann::json summary;
     for (const auto& r : extracted.reports) summary[r.name] = {{"words", r.words}, {"seconds", r.seconds}};
     summary["cell_px"] = limits_.cell_px;

@@ -157,6 +157,24 @@ TEST_F(MapServiceTest, RestartKeepsMapsAndRecomputesTheirWords) {
   EXPECT_EQ(maps().words(id, 16)->num_words(), words_before);
 }
 
+// A thumbnail that cannot be written (here a folder in its place; on a real
+// server a full disk) must not mark the map failed: failed maps are never
+// extracted again, so a passing full disk would lose the map for good.
+TEST_F(MapServiceTest, AMapWhosePicturesCannotBeWrittenStaysReady) {
+  const auto id = body_json(call(http::verb::post, "/api/maps?name=pictures", png(48, 48)))["id"].get<int>();
+  maps().wait_idle();
+  close();
+  const auto thumbnail = dir_ / "maps" / std::to_string(id) / "thumbnail.png";
+  std::filesystem::remove(thumbnail);
+  std::filesystem::create_directories(thumbnail / "in-the-way");
+  open();
+  maps().resume_pending();
+  maps().wait_idle();
+  const auto map = body_json(call(http::verb::get, "/api/maps/" + std::to_string(id)));
+  EXPECT_EQ(map["status"], "ready") << map.dump();
+  EXPECT_NE(maps().words(id, 16), nullptr);
+}
+
 TEST_F(MapServiceTest, PlannersAndHealthAnswer) {
   const auto planners = body_json(call(http::verb::get, "/api/planners"))["planners"];
   ASSERT_EQ(planners.size(), planner_catalogue().size());
