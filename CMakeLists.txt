@@ -40,6 +40,7 @@ add_subdirectory(core)
 add_subdirectory(json)
 add_subdirectory(tools/curio)
 add_subdirectory(server)
+add_subdirectory(tools/load)
 
 if(CURIO_BUILD_TESTS)
   enable_testing()

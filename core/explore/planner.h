@@ -27,6 +27,7 @@ struct PlanningContext {
   const std::vector<CellId>* visited = nullptr;
   CellId current = 0;
   std::size_t step = 0;  // 0-based index of the step being planned
+  const std::vector<CellId>* path = nullptr;  // P so far, revisits included, ending at `current`; may be null
 };
 
 struct CandidateScore {
@@ -66,5 +67,14 @@ const PlannerInfo& planner_info(const std::string& name);
 // naming the planner, parameter and valid range (or the known planner names).
 PlannerParams validate_planner_params(const std::string& planner, const PlannerParams& given);
 std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerParams& params);
+
+// A planner with parameters in one word, "name" or "name:key=value:key=value"
+// (e.g. "mix-surprise:momentum=0"), as sweeps list their variants. Parameters
+// are checked against the catalogue; throws std::invalid_argument.
+struct PlannerChoice {
+  std::string name;
+  PlannerParams params;  // only those given
+};
+PlannerChoice parse_planner_choice(const std::string& text);
 
 }  // namespace curio

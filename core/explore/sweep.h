@@ -26,12 +26,12 @@ struct SweepMap {
 };
 
 struct SweepSpec {
+  // Planner choices: a name, or a name with parameters ("mix-surprise:momentum=0").
   std::vector<std::string> planners = {"random-walk", "stochastic-coverage", "word-perplexity", "topic-perplexity"};
   std::vector<int> lengths = {20, 40, 80, 160, 320};
   int restarts = 20;
   std::uint64_t seed = 1;
   ExplorationParams base;  // planner, its parameters, steps, seed and start are set per job
-  std::map<std::string, PlannerParams> planner_params;  // per planner; defaults for those not named
   LabelingOptions labelling;
 
   void validate() const;  // throws std::invalid_argument
@@ -52,6 +52,7 @@ struct SweepResult {
   int start_col = 0, start_row = 0;
   std::size_t distinct_cells = 0;
   std::optional<Agreement> truth_words, truth_cells, batch_words, batch_cells, random_truth_words;
+  std::optional<Agreement> batch_truth_words, batch_truth_cells;  // Z_b vs the truth: the map's ceiling
 };
 
 // Every job, in the canonical order map → planner → restart.

@@ -3,17 +3,16 @@
 #include <cmath>
 
 namespace curio {
-namespace {
 
-// p(v | k) for all k.
-void word_given_topic(const TopicModel& model, VocabId v, std::vector<double>& out) {
+void word_given_topic(const TopicModel& model, VocabId v, int own, double* out) {
   const int K = model.num_topics();
   const double beta = model.params().beta;
   const double vocab_beta = static_cast<double>(model.vocab_size()) * beta;
-  for (int k = 0; k < K; ++k) out[k] = (model.topic_word_count(k, v) + beta) / (model.topic_count(k) + vocab_beta);
+  for (int k = 0; k < K; ++k) {
+    const int minus = k == own ? 1 : 0;
+    out[k] = (model.topic_word_count(k, v) - minus + beta) / (model.topic_count(k) - minus + vocab_beta);
+  }
 }
-
-}  // namespace
 
 std::vector<double> path_topic_distribution(const TopicModel& model) {
   const int K = model.num_topics();
@@ -35,7 +34,7 @@ double word_perplexity(const TopicModel& model, CellId g, const std::vector<doub
   std::vector<double> pv(K);
   double log_sum = 0;
   for (VocabId v : vocab) {
-    word_given_topic(model, v, pv);
+    word_given_topic(model, v, -1, pv.data());
     double p = 0;
     for (int k = 0; k < K; ++k) p += pv[k] * path_topics[k];
     log_sum += std::log(p);
@@ -47,16 +46,20 @@ double topic_perplexity(const TopicModel& model, CellId g, Rng& rng) {
   return topic_perplexity(model, g, path_topic_distribution(model), rng);
 }
 
-double topic_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics, Rng& rng) {
-  const std::size_t n = model.words().count(g);
-  if (n == 0) return 1.0;
-  // The temporary labels come from the sampler's own kernel (float Eq. 2, the
-  // process's instruction set), so they are the same on every CPU.
-  std::vector<TopicLabel> z(n);
+std::vector<TopicLabel> temporary_labels(const TopicModel& model, CellId g, Rng& rng) {
+  // Drawn by the sampler's own kernel (float Eq. 2 with the −1 of each word's
+  // own label, the process's instruction set), so they are the same on every CPU.
+  std::vector<TopicLabel> z(model.words().count(g));
   model.draw_temporary_labels(g, rng, z);
+  return z;
+}
+
+double topic_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics, Rng& rng) {
+  const std::vector<TopicLabel> z = temporary_labels(model, g, rng);
+  if (z.empty()) return 1.0;
   double log_sum = 0;
   for (TopicLabel k : z) log_sum += std::log(path_topics[k]);
-  return std::exp(-log_sum / static_cast<double>(n));
+  return std::exp(-log_sum / static_cast<double>(z.size()));
 }
 
 double model_word_perplexity(const TopicModel& model) {

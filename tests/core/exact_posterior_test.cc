@@ -151,8 +151,11 @@ class ExactChain {
 };
 
 // Empirical state frequencies of the real sampler under the same systematic scan.
-std::vector<double> sampled_counts(const TinyWorld& t, std::uint64_t seed, int samples, int thin) {
+// Either initialisation only moves the chain's start: after burn-in the
+// frequencies must match the same stationary distribution.
+std::vector<double> sampled_counts(const TinyWorld& t, Initialisation init, std::uint64_t seed, int samples, int thin) {
   TopicModelParams params;
+  params.initialisation = init;
   params.num_topics = t.K;
   params.alpha = t.alpha;
   params.beta = t.beta;
@@ -216,10 +219,10 @@ TEST(ExactPosterior, EnumerationMatchesClosedFormLdaWhenDeltaIsZero) {
   for (std::size_t s = 0; s < pi.size(); ++s) EXPECT_NEAR(pi[s], lda[s], 1e-9) << "state " << s;
 }
 
-class ExactPosteriorSeeds : public ::testing::TestWithParam<std::tuple<int, simd::Kernel>> {};
+class ExactPosteriorSeeds : public ::testing::TestWithParam<std::tuple<int, simd::Kernel, Initialisation>> {};
 
 TEST_P(ExactPosteriorSeeds, SamplerFrequenciesMatchTheExactStationaryDistribution) {
-  const auto [delta, kernel] = GetParam();
+  const auto [delta, kernel, init] = GetParam();
   CURIO_SKIP_UNLESS_SUPPORTED(kernel);
   const simd::ScopedKernel scoped(kernel);
   const TinyWorld t = tiny_world(delta);
@@ -227,7 +230,7 @@ TEST_P(ExactPosteriorSeeds, SamplerFrequenciesMatchTheExactStationaryDistributio
   const auto wrong = ExactChain(t, Exclusion::kNone).stationary();
   constexpr int kSamples = 40000;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const auto counts = sampled_counts(t, seed, kSamples, 4);
+    const auto counts = sampled_counts(t, init, seed, kSamples, 4);
     const auto [stat, df] = chi_square(counts, pi, kSamples);
     EXPECT_LT(stat, chi_square_critical(df)) << "seed " << seed << " df " << df;
     // The test has the power to see the classic bug of not removing the word's
@@ -237,13 +240,16 @@ TEST_P(ExactPosteriorSeeds, SamplerFrequenciesMatchTheExactStationaryDistributio
   }
 }
 
-std::string delta_and_kernel(const ::testing::TestParamInfo<std::tuple<int, simd::Kernel>>& p) {
-  return "delta" + std::to_string(std::get<0>(p.param)) + "_" + std::string(simd::kernel_name(std::get<1>(p.param)));
+std::string delta_kernel_and_initialisation(
+    const ::testing::TestParamInfo<std::tuple<int, simd::Kernel, Initialisation>>& p) {
+  return "delta" + std::to_string(std::get<0>(p.param)) + "_" + std::string(simd::kernel_name(std::get<1>(p.param))) +
+         (std::get<2>(p.param) == Initialisation::kUniform ? "_uniform" : "_sequential");
 }
 
-INSTANTIATE_TEST_SUITE_P(DeltaAndKernel, ExactPosteriorSeeds,
-                         ::testing::Combine(::testing::Values(0, 1), ::testing::ValuesIn(simd::kAllKernels)),
-                         delta_and_kernel);
+INSTANTIATE_TEST_SUITE_P(DeltaKernelAndInitialisation, ExactPosteriorSeeds,
+                         ::testing::Combine(::testing::Values(0, 1), ::testing::ValuesIn(simd::kAllKernels),
+                                            ::testing::Values(Initialisation::kUniform, Initialisation::kSequential)),
+                         delta_kernel_and_initialisation);
 
 }  // namespace
 }  // namespace curio

@@ -55,9 +55,15 @@ if "$curio" explore --map "$map" --param min_d3=1 --out "$out/x" 2>"$out/err"; t
 grep -q "did you mean 'planner_params.min_d2'" "$out/err" || { cat "$out/err"; exit 1; }
 
 # Planner parameters in a sweep: per planner, and recorded as run.
-"$curio" sweep --map "$map" -K 4 --lengths 5 --restarts 1 --budget 5000 --no-batch --planners random-walk,topic-perplexity \
-  --param topic-perplexity:min_d2=0.5 --out "$out/sp" >/dev/null 2>&1
-grep -q '"min_d2": 0.5' "$out/sp/runs.json" || { echo "sweep did not record its planner parameters"; cat "$out/sp/runs.json"; exit 1; }
+"$curio" sweep --map "$map" -K 4 --lengths 5 --restarts 1 --budget 5000 --no-batch \
+  --planners random-walk,topic-perplexity,word-perplexity:min_d2=2 --param min_d2=0.5 --out "$out/sp" >/dev/null 2>&1
+python3 - "$out/sp/runs.json" <<'PY' || { echo "the sweep did not record the planner parameters it ran"; cat "$out/sp/runs.json"; exit 1; }
+import json, sys
+ran = json.load(open(sys.argv[1]))["planner_params"]
+assert ran["topic-perplexity:min_d2=0.5"]["min_d2"] == 0.5, ran   # --param reached the planners that have it
+assert ran["word-perplexity:min_d2=2"]["min_d2"] == 2, ran        # a planner's own value stays
+assert ran["random-walk"] == {}, ran
+PY
 if "$curio" sweep --map "$map" --lengths 5 --restarts 1 --planners random-walk --param min_d2=1 --out "$out/x" 2>"$out/err"; then
   echo "accepted min_d2 for a sweep without a planner that has it"; exit 1
 fi

@@ -20,7 +20,8 @@ struct MapWordsOptions {
 };
 
 // Registers --textons, --orb, --no-orb, --no-textons, --hue, --intensity,
-// --texton-stride and --orb-density (the cell size is a run parameter: --cell-px).
+// --texton-stride, --orb-density, --orb-dense-step and --orb-dense-scales (the cell
+// size is a run parameter: --cell-px).
 void add_map_words_options(CLI::App& command, MapWordsOptions& options);
 
 struct MapWords {

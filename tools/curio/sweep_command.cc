@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -17,6 +18,8 @@
 #include "tools/curio/explore_options.h"
 #include "tools/curio/map_words.h"
 #include "tools/curio/progress_bar.h"
+#include "tools/curio/sweep_plots.h"
+#include "tools/curio/sweep_statistics.h"
 #include "tools/curio/sweep_table.h"
 
 namespace curio::cli {
@@ -24,6 +27,7 @@ namespace {
 
 struct SweepCommand {
   std::vector<std::string> maps, labels;
+  std::optional<std::int32_t> ignore;
   MapWordsOptions words;
   ExploreOptions explore;
   std::vector<std::string> planners = {"random-walk", "stochastic-coverage", "word-perplexity", "topic-perplexity"};
@@ -46,31 +50,38 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   throw std::invalid_argument("--shard expects i/n with 0 <= i < n (e.g. 3/16), got '" + text + "'");
 }
 
-// --param entries as each planner's parameters: "planner:name=value" for one
-// planner, "name=value" for every planner of the sweep that has that parameter.
-std::map<std::string, PlannerParams> planner_params_of(const std::vector<std::string>& entries,
-                                                       const std::vector<std::string>& planners) {
-  std::map<std::string, PlannerParams> out;
+// --param name=value: into every planner of the sweep that has the parameter
+// and does not set it itself ("word-surprise:momentum=0" does), as a variant,
+// so what a sweep records under each planner is what it ran.
+std::vector<std::string> with_shared_params(std::vector<std::string> planners, const std::vector<std::string>& entries) {
   for (const std::string& entry : entries) {
-    const auto colon = entry.find(':');
-    const auto eq = entry.find('=');
-    const bool scoped = colon != std::string::npos && (eq == std::string::npos || colon < eq);
-    auto [name, raw] = parse_assignment(scoped ? entry.substr(colon + 1) : entry);
+    const auto [name, raw] = parse_assignment(entry);
     if (raw.kind != params::RawValue::Kind::kInteger && raw.kind != params::RawValue::Kind::kNumber)
       throw std::invalid_argument("--param " + entry + ": planner parameters are numbers");
-    const double value = raw.kind == params::RawValue::Kind::kInteger ? static_cast<double>(raw.integer) : raw.number;
-    std::vector<std::string> targets;
-    if (scoped) {
-      targets.push_back(entry.substr(0, colon));
-    } else {
-      for (const auto& p : planners)
-        if (planner_info(p).params.find(name)) targets.push_back(p);
-      if (targets.empty())
-        throw std::invalid_argument("--param " + entry + ": no planner of this sweep has a parameter '" + name + "'");
+    bool used = false;
+    for (std::string& planner : planners) {
+      const PlannerChoice choice = parse_planner_choice(planner);
+      if (!planner_info(choice.name).params.find(name) || choice.params.contains(name)) continue;
+      planner += ":" + entry;
+      used = true;
     }
-    for (const auto& p : targets) out[p][name] = value;
+    if (!used)
+      throw std::invalid_argument("--param " + entry + ": no planner of this sweep has a parameter '" + name +
+                                  "' (give a planner's own as --planners name:" + name + "=value)");
   }
-  return out;
+  return planners;
+}
+
+// A map's name in the tables: its file's stem, or its folder's name when
+// several maps share a stem (a set of folders each holding a map.png).
+std::string map_name(const std::vector<std::string>& paths, std::size_t m) {
+  const auto stem = [&](std::size_t i) { return std::filesystem::path(paths[i]).stem().string(); };
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    if (i != m && stem(i) == stem(m)) {
+      const std::string folder = std::filesystem::absolute(paths[m]).parent_path().filename().string();
+      return folder.empty() ? paths[m] : folder;
+    }
+  return stem(m);
 }
 
 void run(const SweepCommand& o) {
@@ -80,11 +91,10 @@ void run(const SweepCommand& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const params::Values values = o.explore.flags->resolve();
   SweepSpec spec;
-  spec.planners = o.planners;
   spec.lengths = o.lengths;
   spec.restarts = o.restarts;
   spec.seed = o.seed;
-  spec.planner_params = planner_params_of(o.explore.sweep_planner_params, o.planners);
+  spec.planners = with_shared_params(o.planners, o.explore.sweep_planner_params);
   spec.validate();
 
   std::vector<SweepMap> maps;
@@ -93,10 +103,10 @@ void run(const SweepCommand& o) {
     std::fprintf(stderr, "map %s\n", o.maps[m].c_str());
     MapWords loaded = load_map_words(o.maps[m], o.words, requested_cell_px(values));
     SweepMap map;
-    map.name = std::filesystem::path(o.maps[m]).stem().string();
+    map.name = map_name(o.maps, m);
     map.words = loaded.words;
     if (!o.labels.empty() && o.labels[m] != "none")
-      map.truth = load_ground_truth(o.labels[m], *map.words, std::nullopt);
+      map.truth = load_ground_truth(o.labels[m], *map.words, o.ignore);
     if (m == 0) {
       settings = run_settings(values, map.words->grid());
       spec.base = settings.exploration;
@@ -121,20 +131,27 @@ void run(const SweepCommand& o) {
   make_output_dir(o.out);
   const CsvTable table = sweep_table(results);
   write_csv(o.out + "/" + table_name, table);
-  if (o.shard.empty()) write_sweep_plots(o.out, table);
+  std::vector<MetricStatistics> statistics;
+  if (o.shard.empty()) {
+    statistics = sweep_statistics(table, reported_metrics());
+    write_sweep_plots(o.out, statistics);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // What ran: the shared parameters and each planner's own, defaults included.
+  // What ran: the shared parameters; each planner's own are in its name (a variant) or its defaults.
   nlohmann::json planner_params = nlohmann::json::object();
-  for (const auto& p : o.planners) {
-    const auto given = spec.planner_params.find(p);
-    planner_params[p] = validate_planner_params(p, given == spec.planner_params.end() ? PlannerParams{} : given->second);
+  for (const auto& p : spec.planners) {
+    const PlannerChoice choice = parse_planner_choice(p);
+    planner_params[p] = validate_planner_params(choice.name, choice.params);
   }
   nlohmann::json shared = json::values_json(settings.values);
   for (const char* per_job : {"planner", "planner_params", "steps", "seed", "start"}) shared.erase(per_job);
-  nlohmann::json info = {{"maps", o.maps}, {"labels", o.labels}, {"planners", o.planners}, {"lengths", o.lengths},
-                         {"restarts", o.restarts}, {"seed", o.seed}, {"shard", o.shard}, {"jobs", jobs.size()},
-                         {"threads", o.threads}, {"kernel", simd::active_kernel_name()}, {"seconds", seconds},
-                         {"parameters", shared}, {"planner_params", planner_params}};
+  nlohmann::json info = {{"maps", o.maps}, {"labels", o.labels},
+                         {"ignore", o.ignore ? nlohmann::json(*o.ignore) : nlohmann::json(nullptr)},
+                         {"planners", spec.planners}, {"lengths", o.lengths}, {"restarts", o.restarts},
+                         {"seed", o.seed}, {"shard", o.shard}, {"jobs", jobs.size()}, {"threads", o.threads},
+                         {"kernel", simd::active_kernel_name()}, {"seconds", seconds}, {"parameters", shared},
+                         {"planner_params", planner_params}};
+  if (o.shard.empty()) info["statistics"] = statistics_json(statistics);
   write_file_atomically(o.out + "/" + table_name.substr(0, table_name.size() - 4) + ".json", json::json_text(info, 2) + "\n");
   std::printf("%zu runs (%zu rows) in %.1fs; wrote %s/%s%s\n", jobs.size(), results.size(), seconds, o.out.c_str(),
               table_name.c_str(), o.shard.empty() ? " and mi_vs_{truth,batch}.{png,svg}" : "");
@@ -147,6 +164,7 @@ void register_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepCommand>();
   cmd->add_option("--map", o->maps, "map images (repeat for several maps)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--labels", o->labels, "ground-truth label images, one per map ('none' for a map without)");
+  cmd->add_option("--ignore", o->ignore, "label value to leave out of the evaluation, on every map");
   cmd->add_option("--planners", o->planners, "planners to compare")->delimiter(',')->capture_default_str();
   cmd->add_option("--lengths", o->lengths, "path lengths")->delimiter(',')->capture_default_str();
   cmd->add_option("--restarts", o->restarts, "random restarts per planner")->check(CLI::Range(1, 100000))->capture_default_str();
@@ -169,9 +187,18 @@ void register_sweep_command(CLI::App& app) {
     const CsvTable merged = merge_tables(tables);
     make_output_dir(*out);
     write_csv(*out + "/runs.csv", merged);
-    write_sweep_plots(*out, merged);
-    std::printf("merged %zu tables (%zu rows) into %s/runs.csv and mi_vs_{truth,batch}.{png,svg}\n", tables.size(),
-                merged.size() - 1, out->c_str());
+    const auto statistics = sweep_statistics(merged, reported_metrics());
+    write_sweep_plots(*out, statistics);
+    nlohmann::json info = {{"merged_from", *inputs}, {"statistics", statistics_json(statistics)}};
+    // The shards ran with one set of parameters: keep the first shard's record of them.
+    const std::string first_info = inputs->front().substr(0, inputs->front().size() - 4) + ".json";
+    if (std::filesystem::exists(first_info)) {
+      const auto shard_info = nlohmann::json::parse(std::ifstream(first_info), nullptr, /*allow_exceptions=*/false);
+      if (shard_info.is_object() && shard_info.contains("parameters")) info["parameters"] = shard_info["parameters"];
+    }
+    std::ofstream(*out + "/runs.json") << info.dump(2) << '\n';
+    std::printf("merged %zu tables (%zu rows) into %s/runs.csv, runs.json and mi_vs_{truth,batch}.{png,svg}\n",
+                tables.size(), merged.size() - 1, out->c_str());
   });
 }
 

@@ -16,6 +16,7 @@
 #include "json/json_text.h"
 #include "core/simd/kernel_choice.h"
 #include "tools/curio/commands.h"
+#include "tools/curio/explore_options.h"
 #include "tools/curio/label_image.h"
 #include "core/explore/run_parameters.h"
 #include "tools/curio/map_words.h"
@@ -103,7 +104,7 @@ void register_words_command(CLI::App& app) {
   add_map_words_options(*cmd, o->words);
   cmd->add_option("--learn", o->learn, "learn this many topics in batch (0: skip)")->check(CLI::Range(0, 1024))->capture_default_str();
   o->flags = std::make_unique<ParameterFlags>(
-      *cmd, run_parameters(), std::vector<std::string>{"cell_px", "alpha", "beta", "delta", "neighbourhood", "batch_sweeps", "seed"},
+      *cmd, run_parameters(), std::vector<std::string>{"cell_px", "alpha", "beta", "delta", "neighbourhood", "initialisation", "batch_sweeps", "seed"},
       std::vector<std::string>{}, std::map<std::string, std::string>{{"batch_sweeps", "--sweeps"}});
   cmd->add_option("--out", o->out, "output directory")->required();
   cmd->callback([o] { run_words(*o); });
