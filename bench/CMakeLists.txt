@@ -16,3 +16,7 @@ add_executable(curio_bench_server server_bench.cc)
 target_link_libraries(curio_bench_server PRIVATE curio_server_lib)
 target_compile_options(curio_bench_server PRIVATE ${CURIO_WARNINGS})
 target_compile_definitions(curio_bench_server PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(curio_bench_results results_bench.cc)
+target_link_libraries(curio_bench_results PRIVATE curio_server_lib)
+target_compile_options(curio_bench_results PRIVATE ${CURIO_WARNINGS})

@@ -16,6 +16,7 @@ add_library(curio_server_lib
   sessions/live_view.cc
   sessions/session.cc
   sessions/session_results.cc
+  sessions/early_evaluation.cc
   sessions/session_service.cc
   wire/map_json.cc
   wire/session_json.cc

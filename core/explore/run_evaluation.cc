@@ -56,27 +56,43 @@ GroundTruth ground_truth_from_world(const World& world) {
 
 RunEvaluation evaluate_run(const TopicWordModel& phi, const CellWords& words, const LabelingOptions& labelling,
                            std::uint64_t seed, const GroundTruth* truth, const std::vector<TopicLabel>* batch) {
+  return evaluate_labelling(label_with_frozen_model(phi, words, labelling, seed), phi.num_topics, words, seed, truth,
+                            batch);
+}
+
+RunEvaluation agreement_of_labelling(const MapLabels& zp_labels, int num_topics, const CellWords& words,
+                                     const GroundTruth* truth, const std::vector<TopicLabel>* batch) {
   RunEvaluation e;
-  e.map = label_with_frozen_model(phi, words, labelling, seed);
-  const std::span<const TopicLabel> zp(e.map.word_labels), zp_cells(e.map.cell_labels);
+  const std::span<const TopicLabel> zp(zp_labels.word_labels), zp_cells(zp_labels.cell_labels);
   if (truth) {
     e.truth_words = agree(zp, truth->word_class);
     e.truth_cells = agree(zp_cells, truth->cell_class);
-    Rng rng(seed ^ 0xabcdefULL);
-    std::vector<TopicLabel> random(words.num_words());
-    for (auto& z : random) z = static_cast<TopicLabel>(rng.below(phi.num_topics));
-    e.random_truth_words = agree(random, truth->word_class);
-    e.colour_of_topic = align_topics(zp, phi.num_topics, truth->word_class, std::max(1, truth->num_classes));
   }
   if (batch) {
-    const auto batch_cells = cell_majority_labels(words, *batch, phi.num_topics);
     e.batch_words = agree(zp, *batch);
-    e.batch_cells = agree(zp_cells, batch_cells);
+    e.batch_cells = agree(zp_cells, cell_majority_labels(words, *batch, num_topics));
+  }
+  return e;
+}
+
+RunEvaluation evaluate_labelling(MapLabels zp_labels, int num_topics, const CellWords& words, std::uint64_t seed,
+                                 const GroundTruth* truth, const std::vector<TopicLabel>* batch) {
+  RunEvaluation e = agreement_of_labelling(zp_labels, num_topics, words, truth, batch);
+  e.map = std::move(zp_labels);
+  const std::span<const TopicLabel> zp(e.map.word_labels);
+  if (truth) {
+    Rng rng(seed ^ 0xabcdefULL);
+    std::vector<TopicLabel> random(words.num_words());
+    for (auto& z : random) z = static_cast<TopicLabel>(rng.below(num_topics));
+    e.random_truth_words = agree(random, truth->word_class);
+    e.colour_of_topic = align_topics(zp, num_topics, truth->word_class, std::max(1, truth->num_classes));
+  }
+  if (batch) {
     if (truth) {
       e.batch_truth_words = agree(*batch, truth->word_class);
-      e.batch_truth_cells = agree(batch_cells, truth->cell_class);
+      e.batch_truth_cells = agree(cell_majority_labels(words, *batch, num_topics), truth->cell_class);
     }
-    if (!truth) e.colour_of_topic = align_topics(zp, phi.num_topics, *batch, phi.num_topics);
+    if (!truth) e.colour_of_topic = align_topics(zp, num_topics, *batch, num_topics);
   }
   return e;
 }

@@ -46,6 +46,15 @@ struct RunEvaluation {
 
 RunEvaluation evaluate_run(const TopicWordModel& phi, const CellWords& words, const LabelingOptions& labelling,
                            std::uint64_t seed, const GroundTruth* truth, const std::vector<TopicLabel>* batch);
+// The same from Z_p already computed (label_with_frozen_model(phi, words,
+// labelling, seed)): the labelling is the expensive half and needs neither the
+// truth nor Z_b, so it can be done early (while a walk goes on) and measured later.
+RunEvaluation evaluate_labelling(MapLabels zp, int num_topics, const CellWords& words, std::uint64_t seed,
+                                 const GroundTruth* truth, const std::vector<TopicLabel>* batch);
+// Only what Z_p agrees with (truth_* and batch_* set; no floor, ceiling or
+// colours, and no copy of Z_p): what a checkpoint along a run reports.
+RunEvaluation agreement_of_labelling(const MapLabels& zp, int num_topics, const CellWords& words,
+                                     const GroundTruth* truth, const std::vector<TopicLabel>* batch);
 
 // Z_b for these words and parameters, computed once and kept in `cache_dir`
 // (no caching if empty) under a key of the words, parameters and seed.

@@ -27,6 +27,13 @@ class CheckpointRecorder {
   // Call after each step; true if this step's model was kept.
   bool after_step(const Exploration& run);
   std::vector<std::pair<std::size_t, TopicWordModel>> take() { return std::move(kept_); }
+  // The model kept by the last after_step that returned true, handed over (a
+  // front end that labels checkpoints as they come keeps them itself).
+  std::pair<std::size_t, TopicWordModel> take_last() {
+    auto last = std::move(kept_.back());
+    kept_.pop_back();
+    return last;
+  }
 
  private:
   int planned_;

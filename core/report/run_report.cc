@@ -26,15 +26,25 @@ std::string utc_now() {
 }
 
 CheckpointResult evaluate_checkpoint(const TopicWordModel& phi, std::size_t steps, const EvaluationInputs& in) {
-  return {steps, agreement_of(evaluate_run(phi, *in.words, in.labelling, in.seed, in.truth, in.batch))};
+  return evaluate_checkpoint(label_checkpoint(phi, in), phi.num_topics, steps, in);
+}
+
+MapLabels label_checkpoint(const TopicWordModel& phi, const EvaluationInputs& in) {
+  return label_with_frozen_model(phi, *in.words, in.labelling, in.seed);
+}
+
+CheckpointResult evaluate_checkpoint(MapLabels zp, int num_topics, std::size_t steps, const EvaluationInputs& in) {
+  return {steps, agreement_of(agreement_of_labelling(zp, num_topics, *in.words, in.truth, in.batch))};
 }
 
 RunReport make_run_report(const Exploration& run, const RunSettings& settings, const EvaluationInputs& in,
-                          const std::vector<CheckpointResult>& earlier, RunContext context) {
+                          const std::vector<CheckpointResult>& earlier, RunContext context,
+                          std::optional<MapLabels> final_zp) {
   RunReport r;
   const CellGrid& grid = in.words->grid();
   const TopicWordModel phi = run.model().topic_word_model();
-  const RunEvaluation e = evaluate_run(phi, *in.words, in.labelling, in.seed, in.truth, in.batch);
+  const RunEvaluation e = evaluate_labelling(final_zp ? std::move(*final_zp) : label_checkpoint(phi, in), phi.num_topics,
+                                             *in.words, in.seed, in.truth, in.batch);
   r.map = std::move(context.map);
   r.timings = context.timings;
   r.started_at = std::move(context.started_at);

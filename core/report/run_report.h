@@ -64,6 +64,12 @@ struct RunReport {
 };
 
 CheckpointResult evaluate_checkpoint(const TopicWordModel& phi, std::size_t steps, const EvaluationInputs& in);
+// The two halves of that, for front ends that label checkpoints while the walk
+// goes on: Z_p of the checkpoint's model (the expensive half: it needs only the
+// model, the words, the labelling options and the seed), then its agreement
+// with the truth and Z_b as they are when the report is made.
+MapLabels label_checkpoint(const TopicWordModel& phi, const EvaluationInputs& in);
+CheckpointResult evaluate_checkpoint(MapLabels zp, int num_topics, std::size_t steps, const EvaluationInputs& in);
 
 // What the front end knows about the run that the run itself does not.
 struct RunContext {
@@ -74,9 +80,11 @@ struct RunContext {
 
 // The report of `run` as it stands: the final model evaluated here, `earlier`
 // the checkpoints evaluated before (one at the final step is left out: the
-// final point always comes from this evaluation).
+// final point always comes from this evaluation). `final_zp`, if given, is the
+// final model's Z_p labelled already (label_checkpoint of it), else it is labelled here.
 RunReport make_run_report(const Exploration& run, const RunSettings& settings, const EvaluationInputs& in,
-                          const std::vector<CheckpointResult>& earlier, RunContext context);
+                          const std::vector<CheckpointResult>& earlier, RunContext context,
+                          std::optional<MapLabels> final_zp = std::nullopt);
 
 // "2026-12-16T02:30:00Z".
 std::string utc_now();

@@ -27,7 +27,7 @@ Session::Session(std::int64_t id, const SessionRequest& request, RunSettings set
                  std::shared_ptr<const CellWords> words, SessionContext& context)
     : id_(id), map_id_(request.map_id), settings_(std::move(settings)), words_(std::move(words)), context_(context),
       strand_(boost::asio::make_strand(context.workers.get_executor())), timer_(strand_),
-      run_(std::make_unique<Exploration>(words_, settings_.exploration)), checkpoints_(settings_.exploration.steps),
+      run_(std::make_unique<Exploration>(words_, settings_.exploration)), early_(settings_, words_, context),
       started_at_(utc_now()), period_(settings_.exploration.period) {
   has_truth_ = context_.maps.has_labels(map_id_);  // viewers joining before the first step know what to expect
 }
@@ -171,7 +171,7 @@ void Session::take_step(bool scheduled) {
       if (settings_.exploration.mode == StepMode::kWallClock) run_->set_period(period_);
     }
     const StepRecord& record = run_->step();
-    checkpoints_.after_step(*run_);
+    early_.after_step(*run_, /*begin_now=*/true);
     view = observe(record, /*live=*/true);
   } catch (const std::exception& e) {
     failure = e.what();
@@ -221,9 +221,10 @@ void Session::compute_results() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (deleted_ || results_ready_ || steps_done_ == 0 || context_.results_dir.empty() || context_.stopping) return;
   }
-  SessionRun run{id_, map_id_, context_.maps.name(map_id_), started_at_, run_.get(), &settings_, words_,
-                 checkpoints_.take()};
   try {
+    std::vector<TopicLabel> batch = early_.batch();
+    SessionRun run{id_, map_id_, context_.maps.name(map_id_), started_at_, run_.get(), &settings_, words_,
+                   early_.checkpoint_labels(), std::move(batch)};
     const RunReport report = write_session_results(run, context_, results_dir());
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -283,7 +284,7 @@ void Session::replay(std::size_t steps, SessionState state, const std::string& e
     try {
       for (std::size_t i = 0; i < steps && !s.run_->finished(); ++i) {
         last = s.observe(s.run_->step(), i + kReplayedLiveSteps >= steps);
-        s.checkpoints_.after_step(*s.run_);
+        s.early_.after_step(*s.run_, /*begin_now=*/false);
       }
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(s.mutex_);
@@ -315,6 +316,7 @@ void Session::remove(std::function<void()> done) {
   // After whatever the strand is doing (a step, results): nothing is written after this.
   on_strand([done = std::move(done)](Session& s) {
     s.timer_.cancel();
+    s.early_.cancel();
     std::error_code ec;
     if (!s.context_.results_dir.empty()) std::filesystem::remove_all(s.results_dir(), ec);
     if (s.context_.store) s.context_.store->remove(s.id_);
@@ -326,6 +328,7 @@ void Session::remove(std::function<void()> done) {
 void Session::halt(std::function<void()> done) {
   on_strand([done = std::move(done)](Session& s) {
     s.timer_.cancel();
+    s.early_.cancel();
     {
       std::lock_guard<std::mutex> lock(s.mutex_);
       if (s.state_ == SessionState::kRunning) s.state_ = SessionState::kInterrupted;

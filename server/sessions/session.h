@@ -14,7 +14,7 @@
 #include <mutex>
 #include <unordered_map>
 
-#include "core/report/checkpoints.h"
+#include "server/sessions/early_evaluation.h"
 #include "server/sessions/live_view.h"
 #include "server/sessions/session_context.h"
 #include "server/sessions/session_request.h"
@@ -72,7 +72,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   // Touched on the strand only.
   std::unique_ptr<Exploration> run_;
-  CheckpointRecorder checkpoints_;
+  EarlyEvaluation early_;  // Z_b and the checkpoints' Z_p, begun while the walk goes on
   std::shared_ptr<const GroundTruth> truth_;  // the map's labels at the first step, if any
   bool truth_loaded_ = false;
   Rng viewer_rng_{0x5eedULL};  // topic perplexities for viewers: never the run's own streams

@@ -9,11 +9,15 @@ RunReport write_session_results(const SessionRun& s, SessionContext& context, co
   // The labels as they are now: labels uploaded during the run count.
   const std::optional<GroundTruth> truth = context.maps.ground_truth(s.map_id, *s.words);
   const ExplorationParams& p = s.settings->exploration;
-  const std::vector<TopicLabel> batch =
-      batch_reference_labels(s.words, p.model, s.settings->batch, p.seed, context.batch_cache.string());
-  const EvaluationInputs in{s.words.get(), truth ? &*truth : nullptr, &batch, s.settings->labelling, p.seed};
+  const EvaluationInputs in{s.words.get(), truth ? &*truth : nullptr, &s.batch, s.settings->labelling, p.seed};
+  const int K = p.model.num_topics;
+  const std::size_t taken = s.run->records().size();
   std::vector<CheckpointResult> earlier;
-  for (const auto& [steps, phi] : s.checkpoints) earlier.push_back(evaluate_checkpoint(phi, steps, in));
+  std::optional<MapLabels> final_zp;
+  for (auto& [steps, zp] : s.checkpoint_labels) {
+    if (steps == taken) final_zp = std::move(zp);  // the final model's, labelled already
+    else earlier.push_back(evaluate_checkpoint(std::move(zp), K, steps, in));
+  }
   RunContext run_context;
   const CellGrid& grid = s.words->grid();
   run_context.map = {s.map_name, grid.width_px(), grid.height_px(), grid.cell_px(), grid.num_cells(),
@@ -22,7 +26,7 @@ RunReport write_session_results(const SessionRun& s, SessionContext& context, co
   for (const auto& r : s.run->records())
     run_context.timings.refinement += r.refine_seconds, run_context.timings.planning += r.plan_seconds;
   run_context.timings.exploration = run_context.timings.refinement + run_context.timings.planning;
-  RunReport report = make_run_report(*s.run, *s.settings, in, earlier, std::move(run_context));
+  RunReport report = make_run_report(*s.run, *s.settings, in, earlier, std::move(run_context), std::move(final_zp));
   write_run_files(dir, report, *s.run, context.maps.image(s.map_id), truth ? &*truth : nullptr);
   json::write_summary(dir, report, {{"session", s.session}, {"map_id", s.map_id}});
   return report;

@@ -16,7 +16,8 @@ struct SessionRun {
   const Exploration* run = nullptr;
   const RunSettings* settings = nullptr;
   std::shared_ptr<const CellWords> words;
-  std::vector<std::pair<std::size_t, TopicWordModel>> checkpoints;
+  std::vector<std::pair<std::size_t, MapLabels>> checkpoint_labels;  // Z_p at each checkpoint, in step order
+  std::vector<TopicLabel> batch;                                     // Z_b
 };
 
 // Computes the report and writes every result file into dir, summary.json last;

@@ -18,6 +18,9 @@ struct SessionServiceOptions {
   std::size_t max_sessions = 64;
   std::filesystem::path results_dir;  // empty: no results
   std::filesystem::path batch_cache;
+  // Z_b and the checkpoints' Z_p begun while the walk goes on (EarlyEvaluation);
+  // off, everything is computed once the run ends — the same numbers, later.
+  bool early_evaluation = true;
 };
 
 struct SessionMetrics {

@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <boost/asio/post.hpp>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <future>
 #include <random>
 #include <thread>
 
 #include "core/world/generative_world.h"
+#include "server/sessions/once_work.h"
 #include "tests/server/test_app.h"
 #include "tests/server/test_store.h"
 
@@ -181,6 +184,51 @@ TEST_F(ServiceTest, ActionsFromManyThreadsLeaveOneConsistentRun) {
   for (std::size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(frames[i]["step"], i);
   EXPECT_EQ(events_.results(id).size(), 1u);  // results once
   EXPECT_EQ(service_->snapshot(id).path.size(), done.steps_done);
+}
+
+// Labelling the checkpoints while the walk goes on (EarlyEvaluation) must not
+// change a number: the same session with it on and off writes the same
+// summary.json but for ids and times.
+TEST_F(ServiceTest, EarlyEvaluationChangesNoReportedNumber) {
+  const auto summary_of = [&](bool early, const std::string& folder) {
+    SessionServiceOptions options;
+    options.results_dir = dir_ / folder;
+    options.batch_cache = dir_ / (folder + "-cache");
+    options.early_evaluation = early;
+    SessionService service(workers_, maps_, options);
+    const std::int64_t id = service.create(request(24, 4000, true, 2)).id;
+    for (int i = 0; i < 4000 && !service.info(id).results_ready && service.info(id).results_error.empty(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_TRUE(service.info(id).results_ready) << service.info(id).results_error;
+    std::ifstream in(options.results_dir / std::to_string(id) / "summary.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    for (const char* key : {"source", "timings_s", "started_at", "finished_at"}) j.erase(key);
+    return j;
+  };
+  const nlohmann::json early = summary_of(true, "early"), late = summary_of(false, "late");
+  ASSERT_EQ(early["over_steps"].size(), 8u);  // every checkpoint compared, not only the end
+  EXPECT_EQ(early, late) << early.dump(1) << "\n" << late.dump(1);
+}
+
+TEST(OnceWork, WhoeverComesFirstDoesItOnceAndTheOtherGetsTheResult) {
+  boost::asio::thread_pool pool(2);
+  std::atomic<int> runs{0};
+  auto posted = std::make_shared<OnceWork<int>>([&] { return ++runs, 7; });
+  posted->post(pool);
+  pool.join();
+  EXPECT_EQ(posted->take(), 7);  // done by a worker
+  auto taken = std::make_shared<OnceWork<int>>([&] { return ++runs, 8; });
+  EXPECT_EQ(taken->take(), 8);  // nobody began it: done here
+  auto cancelled = std::make_shared<OnceWork<int>>([&] { return ++runs, 9; });
+  cancelled->cancel();
+  boost::asio::thread_pool other(1);
+  cancelled->post(other);
+  other.join();
+  EXPECT_EQ(runs.load(), 2);  // a cancelled work is not begun by a worker
+  EXPECT_EQ(cancelled->take(), 9);  // but still runs if asked for
+  EXPECT_EQ(runs.load(), 3);
+  auto failing = std::make_shared<OnceWork<int>>([]() -> int { throw std::runtime_error("no room"); });
+  EXPECT_THROW(failing->take(), std::runtime_error);
 }
 
 TEST_F(ServiceTest, ShutdownWaitsForTheStepInFlightAndSavesItInterrupted) {
