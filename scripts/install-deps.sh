@@ -3,7 +3,9 @@
 # apt-get skips what is already there. With --test, also what the browser
 # tests need: Debian's Chromium (never a browser downloaded by a test tool),
 # clang for the sanitizer and fuzzing builds, and Node.js with npm, unless a
-# Node.js is already installed.
+# Node.js is already installed. With --container, what docker/test-image.sh
+# needs to build and smoke-test the image here: podman (builds with
+# --isolation=chroot), debootstrap (the base image), jq.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -12,13 +14,22 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   curl python3
 )
-if [ "${1:-}" = "--test" ]; then
+test=0 container=0
+for arg in "$@"; do
+  case "$arg" in
+    --test) test=1 ;;
+    --container) container=1 ;;
+    *) echo "usage: scripts/install-deps.sh [--test] [--container]" >&2; exit 2 ;;
+  esac
+done
+if [ $test = 1 ]; then
   # clang with its sanitizer and libFuzzer runtimes (scripts/sanitize.sh), the
   # symbolizer for readable reports; jq for scripts/faults/, which drives the server's binary.
   packages+=(chromium clang libclang-rt-14-dev llvm-14 jq)
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi
+[ $container = 1 ] && packages+=(podman debootstrap jq)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
