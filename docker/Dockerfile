@@ -21,8 +21,17 @@ FROM ${BASE} AS build
 WORKDIR /opt/curio
 COPY scripts/install-deps.sh scripts/
 RUN scripts/install-deps.sh
-COPY . .
-# Only what the image ships: the tests and benchmarks are CI's job.
+# Only what the image's build reads (a change to docs or tests rebuilds nothing);
+# the tests and benchmarks are CI's job.
+COPY CMakeLists.txt ./
+COPY core core
+COPY json json
+COPY tools tools
+COPY server server
+COPY api api
+COPY web web
+COPY data data
+COPY scripts/build.sh scripts/
 RUN scripts/build.sh -DCURIO_BUILD_TESTS=OFF -DCURIO_BUILD_BENCH=OFF
 
 # --- demo: the demo imagery, fetched from Debian packages when asked for ----

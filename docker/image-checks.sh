@@ -23,11 +23,11 @@ check_image_config() {  # check_image_config IMAGE
 
 # The image's `curio mosaic` makes the map: four of the texture photographs
 # fetched by scripts/fetch-data.sh, with their exact labels.
-make_image_map() {  # -> $IMAGE_ROOT/tmp/map/{mosaic,labels}.png
+make_image_map() {  # -> $IMAGE_TMP/map/{mosaic,labels}.png
   local t="$CURIO_SOURCE/var/data/textures" name
   [ -f "$t/Plant_leaves.pat" ] || die "missing $t: run scripts/fetch-data.sh"
-  mkdir -p "$IMAGE_ROOT/tmp/textures"
-  for name in Plant_leaves Water_ice Stone_granite1 Wood_walnut; do cp "$t/$name.pat" "$IMAGE_ROOT/tmp/textures/"; done
+  mkdir -p "$IMAGE_TMP/textures"
+  for name in Plant_leaves Water_ice Stone_granite1 Wood_walnut; do cp "$t/$name.pat" "$IMAGE_TMP/textures/"; done
   in_image curio mosaic --textures /tmp/textures/Plant_leaves.pat /tmp/textures/Water_ice.pat \
     /tmp/textures/Stone_granite1.pat /tmp/textures/Wood_walnut.pat --cols 24 --rows 24 --cell-px 16 \
     --world-alpha 0.01 --seed 3 --out /tmp/map >/dev/null
@@ -55,14 +55,14 @@ smoke_image() {  # smoke_image IMAGE
 
   wait_until 30 image_healthy; check health/healthcheck "the image's HEALTHCHECK passes" $?
   check_eq health/status "GET /api/health's status" ok "$(get_json /api/health | jq -r .status)"
-  check_eq guard/no-token "an upload without the token" 401 "$(api POST '/api/maps?name=x' --data-binary @"$IMAGE_ROOT/tmp/map/mosaic.png")"
+  check_eq guard/no-token "an upload without the token" 401 "$(api POST '/api/maps?name=x' --data-binary @"$IMAGE_TMP/map/mosaic.png")"
   check_eq guard/other-host "an upload with the token to Host evil.example (DNS rebinding)" 421 \
-    "$(api POST '/api/maps?name=x' -H "$(auth)" -H 'Host: evil.example' --data-binary @"$IMAGE_ROOT/tmp/map/mosaic.png")"
+    "$(api POST '/api/maps?name=x' -H "$(auth)" -H 'Host: evil.example' --data-binary @"$IMAGE_TMP/map/mosaic.png")"
 
-  status="$(api POST '/api/maps?name=smoke' -H "$(auth)" --data-binary @"$IMAGE_ROOT/tmp/map/mosaic.png")"
+  status="$(api POST '/api/maps?name=smoke' -H "$(auth)" --data-binary @"$IMAGE_TMP/map/mosaic.png")"
   check_eq upload/map "POST /api/maps with the token" 202 "$status"
   local map; map="$(body | jq -r .id)"
-  check_eq upload/labels "PUT its labels" 200 "$(api PUT "/api/maps/$map/labels" -H "$(auth)" --data-binary @"$IMAGE_ROOT/tmp/map/labels.png")"
+  check_eq upload/labels "PUT its labels" 200 "$(api PUT "/api/maps/$map/labels" -H "$(auth)" --data-binary @"$IMAGE_TMP/map/labels.png")"
   wait_until 180 map_settled "$map"
   check_eq upload/ready "the map's status after extraction (bounded: 180 s)" ready "$(map_field "$map" status)"
 
@@ -87,16 +87,18 @@ smoke_image() {  # smoke_image IMAGE
 
   # Stopped, the health check fails; started again on the same volume, it keeps
   # its token, its map and its session.
-  stop_server
-  ! image_healthy; check restart/unhealthy "the HEALTHCHECK fails once the server is stopped" $?
+  stop_image_server
+  if [ "$IMAGE_RUNNER" = chroot ]; then
+    ! image_healthy; check restart/unhealthy "the HEALTHCHECK command fails once the server is stopped" $?
+  fi
   start_image_server || die "the image's server did not start again"
   wait_restored 60
   check_eq restart/token "the token after a restart" "$TOKEN" "$(cat "$volume/access-token")"
   check_eq restart/map "the map after a restart" ready "$(map_field "$map" status)"
   check_eq restart/session "the session after a restart" finished "$(session_field "$sid" state)"
   check_eq restart/token-works "DELETE the session with the kept token" 204 "$(api DELETE "/api/sessions/$sid" -H "$(auth)")"
-  stop_server
-  close_image "$image"
+  stop_image_server
+  close_image
 }
 
 # An image built with CURIO_DEMO=1 uploads the demo maps into an empty store.
@@ -106,6 +108,6 @@ smoke_demo() {  # smoke_demo IMAGE
   [ -f "$IMAGE_ROOT/opt/curio/var/data/.complete" ]; check demo/data "the demo imagery is in the image" $?
   start_image_server || die "the demo image's server did not start"
   check_eq demo/maps "maps in a new store" 2 "$(get_json /api/maps | jq 'if type == "array" then length else (.maps // .items | length) end')"
-  stop_server
-  close_image "$1"
+  stop_image_server
+  close_image
 }

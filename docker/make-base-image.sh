@@ -69,7 +69,7 @@ else
   mkdir -p "$(dirname "$tarball")"
   rootfs_tar "$tarball"
 fi
-"${podman[@]}" import \
+"${podman[@]}" import --quiet \
   --change 'ENV PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin' \
   --change 'CMD ["bash"]' "$tarball" "$tag" >/dev/null
 [ -n "$cache" ] || rm -rf "$(dirname "$tarball")"

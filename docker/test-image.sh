@@ -5,14 +5,15 @@
 #  1. base: docker.io/library/debian:12 made by docker/make-base-image.sh;
 #  2. build: `podman build --isolation=chroot --pull=never --format docker`
 #     (the Docker format keeps HEALTHCHECK), as a user's `docker build` would;
-#  3. smoke: the image mounted and its entrypoint run under chroot as its user
-#     (docker/image-lib.sh), then its configuration, libraries, user, token,
+#  3. smoke: the image run, by `podman run` where it can start a container
+#     here, else mounted and its entrypoint run under chroot as its user
+#     (docker/image-lib.sh; --runner picks one), then its configuration, libraries, user, token,
 #     Host check, HEALTHCHECK, an upload, a short session and its results, and
 #     a restart on the same volume are checked (PASS/FAIL per check);
 #  4. with --demo, the image built again with CURIO_DEMO=1 and its demo maps checked.
 # Exits 1 on any FAIL. Needs root and scripts/install-deps.sh --container.
 #
-#   docker/test-image.sh [--demo]
+#   docker/test-image.sh [--demo] [--runner auto|podman|chroot]
 #
 # Its podman storage is a folder of its own, removed at exit with every image
 # and mount it made; CURIO_IMAGE_STORAGE=DIR keeps one across runs instead
@@ -22,31 +23,35 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 CURIO_SOURCE="$PWD"
-demo=0
-for arg in "$@"; do
-  case "$arg" in
+demo=0 runner=auto
+usage() { echo "usage: docker/test-image.sh [--demo] [--runner auto|podman|chroot]" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+  case "$1" in
     --demo) demo=1 ;;
-    *) echo "usage: docker/test-image.sh [--demo]" >&2; exit 2 ;;
+    --runner) runner="${2:-}"; shift; [[ "$runner" =~ ^(auto|podman|chroot)$ ]] || usage ;;
+    *) usage ;;
   esac
+  shift
 done
 source scripts/faults/lib.sh
 source docker/image-lib.sh
 [ "$(id -u)" -eq 0 ] || die "needs root (debootstrap, podman's storage, mounts, chroot)"
-for tool in podman debootstrap jq curl python3 chroot; do
+for tool in podman runc debootstrap jq curl python3 chroot; do
   command -v "$tool" >/dev/null || die "$tool is needed: scripts/install-deps.sh --container"
 done
 
 FAULTS_WORK="$(mktemp -d /tmp/curio-image-test.XXXXXX)"
 FAULTS_STARTS=0
 storage="${CURIO_IMAGE_STORAGE:-$FAULTS_WORK/storage}"
-PODMAN_CMD=(podman --root "$storage" --runroot "$FAULTS_WORK/run" --storage-driver overlay)
-IMAGE=localhost/curio:image-test
-IMAGES_MADE=("$IMAGE")
+PODMAN_CMD=(podman --root "$storage" --runroot "$storage.run" --storage-driver overlay)
+TEST_IMAGE=localhost/curio:image-test
+IMAGES_MADE=("$TEST_IMAGE")
 cleanup() {
   local pid
   for pid in "${FAULTS_PIDS[@]}"; do own_kill KILL "$pid"; wait "$pid" 2>/dev/null; done
-  close_image "$IMAGE"
+  close_image
   if [ -z "${CURIO_IMAGE_STORAGE:-}" ]; then
+    "${PODMAN_CMD[@]}" rm -af >/dev/null 2>&1
     "${PODMAN_CMD[@]}" rmi -af >/dev/null 2>&1
   else
     "${PODMAN_CMD[@]}" rmi -f "${IMAGES_MADE[@]}" >/dev/null 2>&1
@@ -58,9 +63,9 @@ cleanup() {
 trap cleanup EXIT
 timings=()
 timed() {  # timed NAME COMMAND...: runs it, records its duration
-  local t0=$SECONDS status
+  local name="$1" t0=$SECONDS status; shift
   "$@"; status=$?
-  timings+=("$1 $((SECONDS - t0)) s")
+  timings+=("$name $((SECONDS - t0)) s")
   return $status
 }
 started=$SECONDS
@@ -78,12 +83,16 @@ build_image() {  # build_image TAG [BUILD-ARGS...]
     -f docker/Dockerfile -t "$tag" "$@" . >"$FAULTS_WORK/build-$(basename "$tag").log" 2>&1 ||
     { tail -40 "$FAULTS_WORK/build-$(basename "$tag").log"; return 1; }
 }
-timed build build_image "$IMAGE" || die "podman build failed"
-note "image $IMAGE: $(image_field "$IMAGE" '{{.Size}}' | awk '{ printf "%.0f MB", $1 / 1e6 }')"
+timed build build_image "$TEST_IMAGE" || die "podman build failed"
+note "image $TEST_IMAGE: $(image_field "$TEST_IMAGE" '{{.Size}}' | awk '{ printf "%.0f MB", $1 / 1e6 }')"
 
-echo "== smoke"
 source docker/image-checks.sh
-timed smoke smoke_image "$IMAGE"
+case "$runner" in
+  auto) if podman_can_run "$TEST_IMAGE"; then IMAGE_RUNNER=podman; else IMAGE_RUNNER=chroot; fi ;;
+  *) IMAGE_RUNNER="$runner" ;;
+esac
+echo "== smoke ($IMAGE_RUNNER)"
+timed smoke smoke_image "$TEST_IMAGE"
 
 if [ $demo = 1 ]; then
   echo "== demo"

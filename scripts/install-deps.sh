@@ -5,7 +5,8 @@
 # clang for the sanitizer and fuzzing builds, and Node.js with npm, unless a
 # Node.js is already installed. With --container, what docker/test-image.sh
 # needs to build and smoke-test the image here: podman (builds with
-# --isolation=chroot), debootstrap (the base image), jq.
+# --isolation=chroot), runc (podman's default crun cannot start containers on
+# hosts with hybrid cgroups), debootstrap (the base image), jq.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -29,7 +30,7 @@ if [ $test = 1 ]; then
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi
-[ $container = 1 ] && packages+=(podman debootstrap jq)
+[ $container = 1 ] && packages+=(podman runc debootstrap jq)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
