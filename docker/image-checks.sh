@@ -13,8 +13,10 @@ check_image_config() {  # check_image_config IMAGE
   check_eq config/port "EXPOSE" '["8080/tcp"]' "$(image_field "$1" '{{json .Config.ExposedPorts}}' | jq -c 'keys')"
   local binary missing
   for binary in /opt/curio/bin/curio-server /opt/curio/bin/curio; do
-    missing="$(in_image ldd "$binary" 2>&1 | grep -E 'not found|not a dynamic' | paste -sd' ')"
-    [ -z "$missing" ] && [ -x "$IMAGE_ROOT$binary" ]
+    in_image ldd "$binary" >"$FAULTS_WORK/ldd.txt" 2>&1
+    local ldd_status=$?
+    missing="$(grep -E 'not found|not a dynamic' "$FAULTS_WORK/ldd.txt" | paste -sd' ')"
+    [ $ldd_status -eq 0 ] && [ -z "$missing" ] && grep -q libopencv_core "$FAULTS_WORK/ldd.txt"
     check "config/libraries$binary" "ldd finds every library of $binary in the image${missing:+ (missing: $missing)}" $?
   done
   local tools; tools="$(cd "$IMAGE_ROOT/usr/bin" && ls g++ gcc cmake ninja apt-get 2>/dev/null | paste -sd' ')"

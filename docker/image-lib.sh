@@ -2,7 +2,7 @@
 #  podman: `podman run`, as a user would (-p 127.0.0.1:PORT:8080, a folder of
 #    ours on its VOLUME). On this sandbox's host Podman's defaults fail (crun
 #    refuses its hybrid cgroup hierarchy, and podman asks for rlimits above its
-#    hard limits), so it runs with runc and this shell's own hard limits.
+#    hard limits), so it runs with runc and lower rlimits.
 #  chroot: where no container can start, the image is mounted read-only
 #    (`podman image mount`) and its entrypoint run under chroot as its user,
 #    with its environment and working folder, our folder bound on its VOLUME,
@@ -13,7 +13,9 @@
 
 IMAGE_MOUNTS=()  # chroot: mounts under the image's root, unmounted at exit (last first)
 CONTAINER="curio-image-test-$$"
-PODMAN_RUN_OPTIONS=(--runtime runc --ulimit "nofile=$(ulimit -Hn):$(ulimit -Hn)" --ulimit "nproc=$(ulimit -Hu):$(ulimit -Hu)")
+# Podman asks for 1048576 open files and as many processes; this sandbox refuses
+# more than its hard limit of files, and more than about 20000 processes.
+PODMAN_RUN_OPTIONS=(--runtime runc --ulimit "nofile=$(ulimit -Hn):$(ulimit -Hn)" --ulimit nproc=4096:4096)
 
 image_field() {  # image_field IMAGE GO-TEMPLATE
   "${PODMAN_CMD[@]}" image inspect --format "$2" "$1"
@@ -39,7 +41,7 @@ open_image() {  # open_image IMAGE VOLUME-DIR
   mapfile -t IMAGE_ENTRYPOINT < <(jq -r '(.Config.Entrypoint // []) + (.Config.Cmd // []) | .[]' <<<"$config")
   IMAGE_VOLUME="$(jq -r '.Config.Volumes // {} | keys | join(" ")' <<<"$config")"
   # The Docker format keeps HEALTHCHECK as ["CMD-SHELL", command].
-  IMAGE_HEALTH="$(jq -r '(.Config.Healthcheck // .HealthCheck // {}).Test // [] | if .[0] == "CMD-SHELL" then .[1] else "" end' <<<"$config")"
+  IMAGE_HEALTH="$(jq -r '(.Config.Healthcheck // .Healthcheck // {}).Test // [] | if .[0] == "CMD-SHELL" then .[1] else "" end' <<<"$config")"
   entry="$(awk -F: -v u="$IMAGE_USER" '$1 == u || $3 == u { print $3 ":" $4; exit }' "$IMAGE_ROOT/etc/passwd")"
   [ -n "$entry" ] || { echo "the image's user '$IMAGE_USER' is not in its /etc/passwd" >&2; return 1; }
   IMAGE_UID="${entry%%:*}" IMAGE_GID="${entry##*:}"
@@ -102,7 +104,8 @@ image_healthy() {
 start_image_server() {
   SERVER_LOG="$FAULTS_WORK/server-$((++FAULTS_STARTS)).log"
   if [ "$IMAGE_RUNNER" = podman ]; then
-    "${PODMAN_CMD[@]}" run -d --name "$CONTAINER" "${PODMAN_RUN_OPTIONS[@]}" -p "127.0.0.1:$IMAGE_PORT:8080" \
+    # No systemd here for the periodic checks: image_healthy runs the check itself.
+    "${PODMAN_CMD[@]}" run -d --name "$CONTAINER" --health-interval disable "${PODMAN_RUN_OPTIONS[@]}" -p "127.0.0.1:$IMAGE_PORT:8080" \
       -v "$IMAGE_DATA:$IMAGE_VOLUME" -v "$IMAGE_TMP:/tmp" "$IMAGE" >/dev/null 2>"$SERVER_LOG" || return 1
     wait_until 60 container_said_something
     SERVER_PID="$(image_field_of_container '{{.State.Pid}}')"
