@@ -11,6 +11,7 @@ endif()
 
 option(CURIO_BUILD_TESTS "Build the test suite" ON)
 option(CURIO_BUILD_BENCH "Build the benchmarks" ON)
+option(CURIO_TEST_IMAGE "Also test the container image (docker/test-image.sh; slow, needs root)" OFF)
 option(CURIO_WERROR "Treat warnings in project code as errors" ON)
 # Sanitizer builds (scripts/sanitize.sh): "address,undefined" or "thread".
 set(CURIO_SANITIZE "" CACHE STRING "Sanitizers to build everything with (e.g. address,undefined or thread)")

@@ -78,3 +78,15 @@ set_tests_properties(web_e2e PROPERTIES
   ENVIRONMENT "CURIO_BUILD_DIR=${CMAKE_BINARY_DIR};CURIO_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
   # It runs a server and a browser and reads the clock: alone, so other tests cannot starve it.
   RUN_SERIAL TRUE TIMEOUT 900)
+
+# The container image (docker/, docs/container.md): docker/Dockerfile built from
+# this tree with podman and smoke-tested, the demo variant too. Only when asked
+# for (-DCURIO_TEST_IMAGE=ON; scripts/run-tests.sh --image): it debootstraps a
+# base, compiles the project again inside the image and downloads its packages,
+# about 20 to 40 minutes on two cores, which CI's budget cannot hold beside the
+# rest. Alone: it takes both cores and runs a server. Needs root and
+# scripts/install-deps.sh --container.
+if(CURIO_TEST_IMAGE)
+  add_test(NAME docker_image COMMAND ${PROJECT_SOURCE_DIR}/docker/test-image.sh --demo)
+  set_tests_properties(docker_image PROPERTIES RUN_SERIAL TRUE TIMEOUT 3600 LABELS "docker;serial")
+endif()
