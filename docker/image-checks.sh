@@ -23,6 +23,23 @@ check_image_config() {  # check_image_config IMAGE
   check_eq config/slim "build tools in the runtime image (apt-get is the base's own)" apt-get "$tools"
 }
 
+# docker/compose.yaml builds this Dockerfile, publishes on 127.0.0.1 only, and
+# keeps the data in a volume on the image's VOLUME. (No compose tool runs here.)
+check_compose() {
+  python3 - "$IMAGE_VOLUME" <<'PY'
+import os, sys, yaml
+compose = yaml.safe_load(open("docker/compose.yaml"))
+service = compose["services"]["curio"]
+build = service["build"]
+context = os.path.normpath(os.path.join("docker", build["context"]))
+assert os.path.isfile(os.path.join(context, build["dockerfile"])), "build.dockerfile is not in its context"
+assert all(str(p).startswith("127.0.0.1:") for p in service["ports"]), f"a port not on 127.0.0.1: {service['ports']}"
+volumes = [v.split(":") for v in service["volumes"]]
+assert any(v[1] == sys.argv[1] and v[0] in compose["volumes"] for v in volumes), f"no named volume on {sys.argv[1]}"
+PY
+  check compose/file "compose.yaml: the Dockerfile in its context, ports on 127.0.0.1 only, a named volume on $IMAGE_VOLUME" $?
+}
+
 # The image's `curio mosaic` makes the map: four of the texture photographs
 # fetched by scripts/fetch-data.sh, with their exact labels.
 make_image_map() {  # -> $IMAGE_TMP/map/{mosaic,labels}.png
@@ -41,6 +58,7 @@ smoke_image() {  # smoke_image IMAGE
   IMAGE_PORT="$(free_port)"
   open_image "$image" "$volume" || die "cannot open the image: mount or configuration"
   check_image_config "$image"
+  check_compose
   make_image_map
 
   start_image_server || die "the image's server did not start"

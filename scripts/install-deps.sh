@@ -6,7 +6,7 @@
 # Node.js is already installed. With --container, what docker/test-image.sh
 # needs to build and smoke-test the image here: podman (builds with
 # --isolation=chroot), runc (podman's default crun cannot start containers on
-# hosts with hybrid cgroups), debootstrap (the base image), jq.
+# hosts with hybrid cgroups), debootstrap (the base image), jq, python3-yaml.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -30,7 +30,7 @@ if [ $test = 1 ]; then
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi
-[ $container = 1 ] && packages+=(podman runc debootstrap jq)
+[ $container = 1 ] && packages+=(podman runc debootstrap jq python3-yaml)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
