@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-asan/tests/core_explore_test[1]_tests.cmake")
-  include("/work/main/build-asan/tests/core_explore_test[1]_tests.cmake")
-else()
-  add_test(core_explore_test_NOT_BUILT core_explore_test_NOT_BUILT)
-endif()
