@@ -71,7 +71,7 @@ set_tests_properties(curio_load_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LAB
 # a browser test that silently disappears would be a test that cannot fail.
 find_program(CURIO_NODE node REQUIRED)
 add_test(NAME web_client_logic COMMAND ${CURIO_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/run_state.test.mjs
-  ${CMAKE_CURRENT_SOURCE_DIR}/web/stream.test.mjs)
+  ${CMAKE_CURRENT_SOURCE_DIR}/web/stream.test.mjs ${CMAKE_CURRENT_SOURCE_DIR}/web/format.test.mjs)
 add_test(NAME web_e2e COMMAND ${CURIO_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/e2e.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(web_e2e PROPERTIES

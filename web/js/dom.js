@@ -30,10 +30,17 @@ export function fill(el, ...children) {
   return el;
 }
 
+// A number to `digits` significant digits, without the zeros that precision
+// pads after a decimal point (0.500 → 0.5, 1.00e+7 → 1e+7); an integer's own
+// zeros are digits and stay (100 → 100), and integers below a million are
+// shown whole (1000, not 1e+3: axis ticks and counts).
 export function fmt(x, digits = 3) {
   if (x === null || x === undefined || Number.isNaN(x)) return '–';
   if (!Number.isFinite(x)) return x > 0 ? '∞' : '−∞';
-  return Number(x).toPrecision(digits).replace(/\.?0+$/, '');
+  if (Number.isInteger(x) && Math.abs(x) < 1e6) return String(x);
+  const [mantissa, exponent] = Number(x).toPrecision(digits).split('e');
+  const trimmed = mantissa.includes('.') ? mantissa.replace(/\.?0+$/, '') : mantissa;
+  return exponent === undefined ? trimmed : `${trimmed}e${exponent}`;
 }
 
 export function bytes(n) {
