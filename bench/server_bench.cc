@@ -123,7 +123,7 @@ int main() {
       });
   while (connected < 64) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   for (int id : ids) {
-    Request req{http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume", 11};
+    Request req{http::verb::post, "/api/sessions/" + std::to_string(id) + "/start", 11};
     router.handle(req);
   }
   for (auto& t : viewers) t.join();

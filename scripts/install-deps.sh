@@ -8,14 +8,15 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libopencv-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
-  libboost-dev libsqlite3-dev
+  libboost-dev libsqlite3-dev libarchive-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   curl python3
 )
 if [ "${1:-}" = "--test" ]; then
   # clang with its sanitizer and libFuzzer runtimes (scripts/sanitize.sh), the
   # symbolizer for readable reports; jq for scripts/faults/, which drives the server's binary.
-  packages+=(chromium clang libclang-rt-14-dev llvm-14 jq)
+  # python3-jsonschema and python3-yaml check live responses against api/openapi.yaml.
+  packages+=(chromium clang libclang-rt-14-dev llvm-14 jq python3-jsonschema python3-yaml)
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi

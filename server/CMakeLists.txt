@@ -3,6 +3,7 @@
 # (the typed services, no HTTP, no JSON) → wire/ (their JSON) → http/ (Beast)
 # and stream/ (viewers) → api/ (one unit per resource) → app/ (assembly).
 find_package(SQLite3 REQUIRED)
+find_package(LibArchive REQUIRED)  # Debian's libarchive-dev: results as one ZIP
 add_library(curio_server_lib
   log/logger.cc
   store/database.cc
@@ -19,6 +20,7 @@ add_library(curio_server_lib
   sessions/session_service.cc
   wire/map_json.cc
   wire/session_json.cc
+  wire/zip_archive.cc
   http/url.cc
   http/upload_body.cc
   http/request_guard.cc
@@ -38,7 +40,7 @@ add_library(curio_server_lib
   api/stream_endpoint.cc
   app/server_app.cc)
 target_include_directories(curio_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(curio_server_lib PUBLIC curio_core curio_json SQLite::SQLite3 Threads::Threads)
+target_link_libraries(curio_server_lib PUBLIC curio_core curio_json SQLite::SQLite3 LibArchive::LibArchive Threads::Threads)
 target_compile_options(curio_server_lib PRIVATE ${CURIO_WARNINGS})
 target_compile_definitions(curio_server_lib PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW)
 

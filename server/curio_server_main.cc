@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   std::size_t header_kib = http_limits.max_header_bytes / 1024, max_viewers = 4096;
   int idle_s = static_cast<int>(http_limits.idle_timeout.count());
   int header_s = static_cast<int>(http_limits.header_timeout.count());
-  std::size_t max_sessions = 64;
+  std::size_t max_sessions = 64, max_stored_sessions = 10000;
   app.add_option("--max-image-mp", max_image_mp, "largest map accepted, in megapixels")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--max-header-kib", header_kib, "largest request header")->check(CLI::Range(1, 1024))->capture_default_str();
   app.add_option("--header-timeout-s", header_s,
@@ -108,7 +108,13 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout-s", idle_s, "cut a body or response that makes no progress for this long")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
-  app.add_option("--max-sessions", max_sessions, "sessions held at once")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--max-sessions", max_sessions,
+                 "sessions not yet ended (created, running, paused, interrupted) at once; finished ones do not count")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--max-stored-sessions", max_stored_sessions, "sessions kept in all, finished ones included")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   app.add_option("--max-viewers", max_viewers, "open stream viewers at once")->check(CLI::Range(1, 1000000))->capture_default_str();
   app.add_option("--viewer-queue", queue.max_frames, "frames queued per viewer before the oldest are dropped")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--viewer-queue-kib", queue_kib, "bytes queued per viewer before the oldest frames are dropped")
@@ -161,6 +167,7 @@ int main(int argc, char** argv) {
     options.workers = workers;
     options.maps = limits;
     options.max_sessions = max_sessions;
+    options.max_stored_sessions = max_stored_sessions;
     curio::server::ServerApp server_app(options);
     http_limits.spool_dir = server_app.folder().scratch();
     net::io_context io;

@@ -40,7 +40,7 @@ function(curio_server_test name)
 endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_routes_test.cc server/session_service_test.cc server/stream_test.cc server/hardening_test.cc
-  server/store_test.cc)
+  server/store_test.cc server/session_api_test.cc)
 
 if(CURIO_FUZZ)
   add_subdirectory(fuzz)

@@ -85,8 +85,9 @@ params::Table make_table() {
                  "budget: a fixed amount of refinement per step (reproducible); wall-clock: refine for the period"),
           integer("budget", static_cast<std::int64_t>(run.budget), 1, 1e9, "token updates",
                   "refinement per step in budget mode"),
-          integer("period_ms", run.period.count(), 1, 600'000, "ms",
-                  "time between steps; in wall-clock mode refinement fills it"),
+          integer("period_ms", run.period.count(), 0, 600'000, "ms",
+                  "time between steps; 0: as fast as possible, never late (budget mode); in wall-clock mode "
+                  "refinement fills it"),
           number("tau", run.tau, 0, 1, false, "Algorithm 1: share of refinement spent on the newest cell"),
           integer("K", model.num_topics, 1, TopicModelParams::kMaxTopics, "topics", "number of topics", "-K,--topics"),
           number("alpha", model.alpha, 0, TopicModelParams::kMaxPrior, true,
@@ -146,6 +147,9 @@ RunSettings run_settings(const params::Values& v, const CellGrid& grid) {
   p.mode = parse_step_mode(v.text("mode"));
   p.budget = static_cast<std::uint64_t>(v.integer("budget"));
   p.period = std::chrono::milliseconds(v.integer("period_ms"));
+  if (p.mode == StepMode::kWallClock && p.period.count() < 1)
+    throw params::ParamError("period_ms", "'period_ms' 0 (as fast as possible) is for budget mode: a wall-clock step "
+                                          "refines for its whole period, so give it 1 ms or more");
   p.tau = v.number("tau");
   p.model = topic_model_params(v);
   s.cell_px = requested_cell_px(v);

@@ -2,6 +2,7 @@
 
 #include "core/simd/kernel_choice.h"
 #include "core/util/version.h"
+#include "server/http/api_version.h"
 
 namespace curio::server {
 namespace {
@@ -24,6 +25,7 @@ void add_health_routes(Router& router, MapCatalog& maps, SessionService& session
                                             {"maps", maps.list().size()},
                                             {"sessions_restored", sessions.restored()},
                                             {"version", curio_version()},
+                                            {"api_version", kApiVersion},
                                             {"kernel", simd::active_kernel_name()}});
   });
   router.add(http::verb::get, "/api/metrics", [&maps, &sessions, hub, &http](const Request&, const RouteMatch&) {

@@ -16,9 +16,17 @@ std::string read_file(const std::filesystem::path& p) {
 
 std::int64_t map_id(const RouteMatch& m) { return path_id(m, "map"); }
 
+bool with_sessions_of(const RouteMatch& m) {
+  const auto it = m.query.find("with_sessions");
+  if (it == m.query.end() || it->second == "false") return false;
+  if (it->second == "true") return true;
+  throw ServiceError(ServiceError::Kind::kBadRequest, "Invalid query parameter",
+                     "'with_sessions' is true or false, got '" + it->second + "'", "with_sessions");
+}
+
 }  // namespace
 
-void add_map_routes(Router& router, MapCatalog& maps, boost::asio::thread_pool& workers) {
+void add_map_routes(Router& router, MapCatalog& maps, boost::asio::thread_pool& workers, SessionService& sessions) {
   RouteOptions upload;
   upload.max_body = maps.limits().max_upload_bytes;
   upload.upload = true;
@@ -71,10 +79,30 @@ void add_map_routes(Router& router, MapCatalog& maps, boost::asio::thread_pool& 
   };
   picture("/api/maps/{id}/thumbnail", "thumbnail", &MapStore::thumbnail_path, "image/png");
   picture("/api/maps/{id}/preview", "preview", &MapStore::preview_path, "image/jpeg");
-  router.add(http::verb::delete_, "/api/maps/{id}", [&maps](const Request&, const RouteMatch& m) {
-    maps.remove(map_id(m));
-    return Response{http::status::no_content, 11};
-  });
+  RouteOptions deletion;
+  deletion.query = {"with_sessions"};
+  router.add_async(
+      http::verb::delete_, "/api/maps/{id}",
+      [&maps, &sessions](const Request& req, const RouteMatch& m, Reply reply) {
+        const std::int64_t id = map_id(m);
+        maps.require(id);
+        const bool with_sessions = with_sessions_of(m);
+        const std::size_t on_map = sessions.list(id).size();
+        if (on_map > 0 && !with_sessions)
+          throw ServiceError(ServiceError::Kind::kConflict, "Map has sessions",
+                             "map " + std::to_string(id) + " has " + std::to_string(on_map) +
+                                 " session(s) (GET /api/sessions?map_id=" + std::to_string(id) +
+                                 "): delete them first, or delete them with the map: DELETE /api/maps/" +
+                                 std::to_string(id) + "?with_sessions=true");
+        // The sessions go first (after any step or results in progress), then the map's files.
+        sessions.remove_sessions_of(id, [&maps, id, reply = std::move(reply), version = req.version()] {
+          reply_with(reply, version, [&] {
+            maps.remove(id);
+            return Response{http::status::no_content, version};
+          });
+        });
+      },
+      deletion);
 }
 
 }  // namespace curio::server

@@ -1,11 +1,13 @@
 #include "server/api/session_routes.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include "json/parameters_json.h"
 #include "server/api/json_body.h"
 #include "server/errors/service_error.h"
 #include "server/wire/session_json.h"
+#include "server/wire/zip_archive.h"
 
 namespace curio::server {
 namespace {
@@ -33,6 +35,67 @@ std::chrono::milliseconds period_of(const Request& req) {
   }
 }
 
+ServiceError bad_query(const std::string& name, const std::string& detail) {
+  return ServiceError(ServiceError::Kind::kBadRequest, "Invalid query parameter", detail, name);
+}
+
+std::int64_t positive_integer(const std::string& name, const std::string& text) {
+  if (text.empty() || text.size() > 15 || text.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoll(text) < 1)
+    throw bad_query(name, "'" + name + "' must be a positive integer, got '" + text + "'");
+  return std::stoll(text);
+}
+
+std::string names_of(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+constexpr std::size_t kMaxPage = 1000;
+
+// ?map_id=&state=&planner=&limit=&cursor=&include=last_step, each checked by name.
+SessionFilter filter_of(const RouteMatch& m) {
+  SessionFilter f;
+  const auto given = [&m](const char* name) -> const std::string* {
+    const auto it = m.query.find(name);
+    return it == m.query.end() ? nullptr : &it->second;
+  };
+  if (const auto* v = given("map_id")) f.map_id = positive_integer("map_id", *v);
+  if (const auto* v = given("state")) {
+    f.state = parse_session_state(*v);
+    std::vector<std::string> names;
+    for (const SessionState st : all_session_states()) names.push_back(to_string(st));
+    if (!f.state) throw bad_query("state", "'" + *v + "' is not a session state: use " + names_of(names));
+  }
+  if (const auto* v = given("planner")) {
+    const auto& choices = session_parameters().find("planner")->choices;
+    if (std::find(choices.begin(), choices.end(), *v) == choices.end())
+      throw bad_query("planner", "'" + *v + "' is not a planner: use " + names_of(choices));
+    f.planner = *v;
+  }
+  if (const auto* v = given("limit")) {
+    const std::int64_t limit = positive_integer("limit", *v);
+    if (limit > static_cast<std::int64_t>(kMaxPage))
+      throw bad_query("limit", "'limit' is at most " + std::to_string(kMaxPage) + ", got " + *v);
+    f.limit = static_cast<std::size_t>(limit);
+  }
+  if (const auto* v = given("cursor")) f.after = positive_integer("cursor", *v);
+  if (const auto* v = given("include")) {
+    if (*v != "last_step") throw bad_query("include", "'include' takes last_step (each session's last step), got '" + *v + "'");
+    f.with_last_step = true;
+  }
+  return f;
+}
+
+// The same listing's next page: the request's own filters, the new cursor.
+std::string next_page(const RouteMatch& m, std::int64_t after) {
+  std::string url = "/api/sessions?";
+  for (const auto& [name, value] : m.query)
+    if (name != "cursor") url += name + "=" + value + "&";  // values are checked names and integers: nothing to escape
+  return url + "cursor=" + std::to_string(after);
+}
+
 std::string content_type_of(const std::string& file) {
   if (file.ends_with(".json")) return "application/json";
   if (file.ends_with(".csv")) return "text/csv";
@@ -49,11 +112,22 @@ void add_session_routes(Router& router, SessionService& sessions) {
     r.set(http::field::location, "/api/sessions/" + std::to_string(info.id));
     return r;
   });
-  router.add(http::verb::get, "/api/sessions", [&sessions](const Request&, const RouteMatch&) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const SessionInfo& i : sessions.list()) list.push_back(session_json(i));
-    return json_response(http::status::ok, {{"sessions", list}});
-  });
+  RouteOptions listing;
+  listing.query = {"map_id", "state", "planner", "limit", "cursor", "include"};
+  router.add(
+      http::verb::get, "/api/sessions",
+      [&sessions](const Request&, const RouteMatch& m) {
+        const SessionFilter filter = filter_of(m);
+        const SessionPage page = sessions.page(filter);
+        nlohmann::json list = nlohmann::json::array();
+        for (const SessionInfo& i : page.sessions) list.push_back(session_json(i, filter.with_last_step));
+        const bool more = page.next_after.has_value();
+        return json_response(http::status::ok,
+                             {{"sessions", list},
+                              {"next_cursor", more ? nlohmann::json(std::to_string(*page.next_after)) : nlohmann::json()},
+                              {"next", more ? nlohmann::json(next_page(m, *page.next_after)) : nlohmann::json()}});
+      },
+      listing);
   router.add(http::verb::get, "/api/sessions/{id}", [&sessions](const Request&, const RouteMatch& m) {
     return json_response(http::status::ok, session_json(sessions.info(session_id(m))));
   });
@@ -89,6 +163,13 @@ void add_session_routes(Router& router, SessionService& sessions) {
     r.set(http::field::content_disposition, "attachment; filename=\"session-" + std::to_string(id) + "-" + file + "\"");
     return r;
   });
+  router.add(http::verb::get, "/api/sessions/{id}/results.zip", [&sessions](const Request&, const RouteMatch& m) {
+    const std::int64_t id = session_id(m);
+    const std::string folder = "session-" + std::to_string(id);
+    Response r = bytes_response(http::status::ok, zip_archive(sessions.results_files(id), folder), "application/zip");
+    r.set(http::field::content_disposition, "attachment; filename=\"" + folder + "-results.zip\"");
+    return r;
+  });
   router.add_async(http::verb::delete_, "/api/sessions/{id}", [&sessions](const Request& req, const RouteMatch& m, Reply reply) {
     // Answered once the session's files and record are gone (after any step or results in progress).
     sessions.remove(session_id(m), [reply = std::move(reply), version = req.version()] {
@@ -97,10 +178,10 @@ void add_session_routes(Router& router, SessionService& sessions) {
   });
   router.add(http::verb::get, "/api/maps/{id}/comparison", [&sessions](const Request&, const RouteMatch& m) {
     const std::int64_t map = path_id(m, "map");
+    sessions.require_map(map);
     nlohmann::json rows = nlohmann::json::array();
     for (const SessionInfo& i : sessions.list(map)) {
-      nlohmann::json row = session_json(i);
-      row.erase("last_step");
+      nlohmann::json row = session_json(i, /*with_last_step=*/false);
       if (i.results_ready) {
         std::ifstream in(sessions.results_file(i.id, "summary.json"));
         const auto summary = nlohmann::json::parse(in, nullptr, false);

@@ -23,6 +23,8 @@ void SessionStream::results(std::int64_t session, std::int64_t map_id, const Run
   const nlohmann::json data = report ? json::run_report_json(*report, {{"session", session}, {"map_id", map_id}})
                                      : nlohmann::json{{"error", error}};
   hub_.publish(session, "results", json::json_text(data));
+  // Results come once a session has ended: nothing follows them.
+  hub_.close_session(session, "the session has ended", CloseKind::kEnded);
 }
 
 void SessionStream::gone(std::int64_t session, const std::string& reason) { hub_.close_session(session, reason); }

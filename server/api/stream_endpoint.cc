@@ -1,5 +1,7 @@
 #include "server/api/stream_endpoint.h"
 
+#include <fstream>
+
 #include "json/json_text.h"
 #include "server/errors/service_error.h"
 #include "server/http/url.h"
@@ -7,6 +9,32 @@
 #include "server/stream/websocket_viewer.h"
 
 namespace curio::server {
+namespace {
+
+// What a viewer joining a session that has ended gets after its hello: the
+// results frame (as the hub sent it when they were made), or nothing while the
+// results are still being computed (the hub's frame will end the stream).
+std::optional<std::string> ending_of(SessionService& sessions, StreamHub& hub, std::int64_t id) {
+  try {
+    const SessionInfo info = sessions.info(id);
+    if (!has_ended(info.state) || info.results_pending) return std::nullopt;
+    std::string data;
+    if (info.results_ready) {
+      std::ifstream in(sessions.results_file(id, "summary.json"), std::ios::binary);
+      data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } else if (!info.results_error.empty()) {
+      data = json::json_text({{"error", info.results_error}});
+    } else {
+      return std::string();  // no results will come (no steps taken, or failed): just the close
+    }
+    return "{\"type\":\"results\",\"session\":" + std::to_string(id) + ",\"seq\":" +
+           std::to_string(hub.last_sequence(id)) + ",\"data\":" + data + "}";
+  } catch (const ServiceError&) {
+    return std::string();  // deleted meanwhile
+  }
+}
+
+}  // namespace
 
 UpgradeHandler make_stream_endpoint(SessionService& sessions, StreamHub& hub, QueueLimits queue,
                                     std::size_t max_viewers) {
@@ -47,7 +75,7 @@ UpgradeHandler make_stream_endpoint(SessionService& sessions, StreamHub& hub, Qu
             return std::string();
           }
         },
-        queue);
+        [&sessions, &hub, id] { return ending_of(sessions, hub, id); }, queue);
     viewer->start(std::move(req));
     return std::nullopt;
   };

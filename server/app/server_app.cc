@@ -21,6 +21,7 @@ ServerApp::ServerApp(ServerOptions options)
                                        options_.maps);
   SessionServiceOptions sessions;
   sessions.max_sessions = options_.max_sessions;
+  sessions.max_stored_sessions = options_.max_stored_sessions;
   if (options_.results) {
     sessions.results_dir = folder_.sessions();
     sessions.batch_cache = folder_.cache();
@@ -30,7 +31,7 @@ ServerApp::ServerApp(ServerOptions options)
   sessions_->set_events(&events_);
   add_health_routes(router_, *maps_, *sessions_, &hub_, http_);
   add_catalogue_routes(router_, options_.openapi);
-  add_map_routes(router_, *maps_, workers_);
+  add_map_routes(router_, *maps_, workers_, *sessions_);
   add_session_routes(router_, *sessions_);
   if (temporaries_removed_ > 0)
     log_info("store", "removed " + std::to_string(temporaries_removed_) + " temporary files left by an earlier run");

@@ -24,7 +24,8 @@ struct ServerOptions {
   std::filesystem::path openapi;    // served at /api/openapi.yaml
   unsigned workers = 2;
   MapLimits maps;
-  std::size_t max_sessions = 64;
+  std::size_t max_sessions = 64;            // not ended (created, running, paused, interrupted)
+  std::size_t max_stored_sessions = 10000;  // in all
   bool results = true;  // compute sessions' results (summary.json, pictures, ...)
 };
 

@@ -9,6 +9,7 @@
 #include <boost/beast/websocket/rfc6455.hpp>
 #include <limits>
 
+#include "server/http/api_version.h"
 #include "server/http/server_state.h"
 #include "server/log/logger.h"
 
@@ -195,6 +196,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   void reply(Response res, bool keep_alive) {
     res.keep_alive(keep_alive);
     res.set(http::field::server, "curio-server");
+    res.set(kApiVersionHeader, kApiVersion);
     res.prepare_payload();
     if (state_->observer) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();

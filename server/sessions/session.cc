@@ -24,11 +24,11 @@ constexpr std::size_t kReplayedLiveSteps = 5000;
 }  // namespace
 
 Session::Session(std::int64_t id, const SessionRequest& request, RunSettings settings,
-                 std::shared_ptr<const CellWords> words, SessionContext& context)
+                 std::shared_ptr<const CellWords> words, SessionContext& context, SessionTimes times)
     : id_(id), map_id_(request.map_id), settings_(std::move(settings)), words_(std::move(words)), context_(context),
       strand_(boost::asio::make_strand(context.workers.get_executor())), timer_(strand_),
       run_(std::make_unique<Exploration>(words_, settings_.exploration)), checkpoints_(settings_.exploration.steps),
-      started_at_(utc_now()), period_(settings_.exploration.period) {
+      started_at_(utc_now()), times_(std::move(times)), period_(settings_.exploration.period) {
   has_truth_ = context_.maps.has_labels(map_id_);  // viewers joining before the first step know what to expect
 }
 
@@ -55,6 +55,8 @@ SessionState Session::apply(SessionAction action) {
     throw ServiceError(ServiceError::Kind::kConflict, "A step is already running",
                        "the session is taking the step asked for before: ask again once it is done");
   state_ = *to;
+  if (action == SessionAction::kStep && times_.started_at.empty()) times_.started_at = utc_now();
+  note_times_locked();
   switch (action) {
     case SessionAction::kStart:
     case SessionAction::kResume:
@@ -94,6 +96,11 @@ SessionState Session::apply(SessionAction action) {
 
 void Session::set_period(std::chrono::milliseconds period) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (period.count() < 1 && settings_.exploration.mode == StepMode::kWallClock)
+    throw ServiceError(ServiceError::Kind::kInvalid, "Invalid session change",
+                       "'period_ms' 0 (as fast as possible) is for budget mode: this wall-clock session refines for "
+                       "its whole period, so give it 1 ms or more",
+                       "period_ms");
   period_ = period;
   if (context_.store) {
     params::Values request = settings_.values;
@@ -162,7 +169,7 @@ StepView Session::observe(const StepRecord& record, bool live) {
 }
 
 void Session::take_step(bool scheduled) {
-  if (run_->finished()) return;  // a step asked for after the last
+  if (!run_ || run_->finished()) return;  // a step asked for after the last
   StepView view;
   std::string failure;
   try {
@@ -188,8 +195,9 @@ void Session::take_step(bool scheduled) {
     // (its due time plus one period) — time waiting for a free worker counts —
     // and the next then starts at once: none is skipped, and the schedule is
     // re-anchored rather than bursting to catch up.
+    // A period of 0 asks for no schedule at all (as fast as possible): never late.
     const auto slot_end = due_ + period_;
-    if (scheduled && failure.empty() && now > slot_end + late_tolerance(period_)) {
+    if (scheduled && failure.empty() && period_.count() > 0 && now > slot_end + late_tolerance(period_)) {
       ++late_steps_;
       ++context_.counters.late;
     }
@@ -202,6 +210,7 @@ void Session::take_step(bool scheduled) {
       last_step_ = view;
       if (finished) state_ = SessionState::kFinished;
     }
+    note_times_locked();
     running = state_ == SessionState::kRunning && !deleted_;
     grid = label_grid_;
   }
@@ -230,6 +239,9 @@ void Session::compute_results() {
       results_ready_ = true;
       results_error_.clear();
     }
+    // Ended, and its results are on disk: the model is not needed again (the
+    // view viewers and cell queries read stays), so a stored session costs disk.
+    if (has_ended(state())) run_.reset();
     if (context_.events) context_.events->results(id_, map_id_, &report, "");
   } catch (const std::exception& e) {
     const std::string why = std::string("results could not be computed: ") + e.what();
@@ -246,15 +258,17 @@ void Session::persist() {
   if (!context_.store) return;
   std::string state, error;
   std::size_t steps = 0;
+  SessionTimes times;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (deleted_) return;
     state = to_string(state_);
     error = error_;
     steps = steps_done_;
+    times = times_;
   }
   try {
-    context_.store->update(id_, state, static_cast<std::int64_t>(steps), error);
+    context_.store->update(id_, state, static_cast<std::int64_t>(steps), error, times);
   } catch (const std::exception& e) {
     // The session goes on; a restart would replay fewer steps. The operator must hear of it.
     log_error("store", "session " + std::to_string(id_) + " could not be saved: " + e.what());
@@ -303,6 +317,7 @@ void Session::replay(std::size_t steps, SessionState state, const std::string& e
     s.persist();
     // Ended with its results missing (a crash while they were written): they are computed again.
     if (s.state() == SessionState::kFinished) s.compute_results();
+    if (has_ended(s.state()) && s.results_file("summary.json")) s.run_.reset();  // as after compute_results
   });
 }
 
@@ -343,7 +358,12 @@ std::optional<std::filesystem::path> Session::results_file(const std::string& na
   return results_dir() / name;
 }
 
-SessionInfo Session::info_locked() const {
+void Session::note_times_locked() {
+  if (state_ == SessionState::kRunning && times_.started_at.empty()) times_.started_at = utc_now();
+  if (has_ended(state_) && times_.finished_at.empty()) times_.finished_at = utc_now();
+}
+
+SessionInfo Session::info_locked(bool with_last_step) const {
   SessionInfo i;
   i.id = id_;
   i.map_id = map_id_;
@@ -358,13 +378,16 @@ SessionInfo Session::info_locked() const {
   i.has_truth = has_truth_;
   i.results_ready = results_ready_;
   i.results_error = results_error_;
-  i.last_step = last_step_;
+  i.results_pending = state_ == SessionState::kFinished && !deleted_ && !results_ready_ && results_error_.empty() &&
+                      steps_done_ > 0 && !context_.results_dir.empty() && !context_.stopping;
+  i.times = times_;
+  if (with_last_step) i.last_step = last_step_;
   return i;
 }
 
-SessionInfo Session::info() const {
+SessionInfo Session::info(bool with_last_step) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return info_locked();
+  return info_locked(with_last_step);
 }
 
 SessionSnapshot Session::snapshot() const {

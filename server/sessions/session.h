@@ -25,15 +25,17 @@ namespace curio::server {
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(std::int64_t id, const SessionRequest& request, RunSettings settings, std::shared_ptr<const CellWords> words,
-          SessionContext& context);
+          SessionContext& context, SessionTimes times);
 
   std::int64_t id() const { return id_; }
   std::int64_t map_id() const { return map_id_; }
+  const std::string& planner() const { return settings_.exploration.planner; }
   SessionState state() const;
 
   // A client's action: the state it leads to, or ServiceError (kConflict) naming what is possible now.
   SessionState apply(SessionAction action);
-  // The speed control; persisted, and in effect from the next step.
+  // The speed control; persisted, and in effect from the next step. 0 (as fast
+  // as possible) is for budget mode only: ServiceError kInvalid otherwise.
   void set_period(std::chrono::milliseconds period);
   // After a restart: replays `steps` steps from the seed (exact in budget mode),
   // then takes `state` (a running one comes back interrupted); done() after.
@@ -43,7 +45,7 @@ class Session : public std::enable_shared_from_this<Session> {
   // The server stops: a running session becomes interrupted and is saved; done() after.
   void halt(std::function<void()> done);
 
-  SessionInfo info() const;
+  SessionInfo info(bool with_last_step = true) const;
   SessionSnapshot snapshot() const;
   std::optional<CellView> cell(int col, int row) const;  // nullopt outside the grid
   std::string label_grid() const;                        // "" before the first step
@@ -60,7 +62,8 @@ class Session : public std::enable_shared_from_this<Session> {
   void publish_state();
   // Runs work on the strand, logging (never letting out) what it throws.
   void on_strand(std::function<void(Session&)> work);
-  SessionInfo info_locked() const;
+  SessionInfo info_locked(bool with_last_step = true) const;
+  void note_times_locked();  // started_at and finished_at, as the state now says
   std::filesystem::path results_dir() const;
 
   const std::int64_t id_, map_id_;
@@ -83,6 +86,7 @@ class Session : public std::enable_shared_from_this<Session> {
   mutable std::mutex mutex_;
   SessionState state_ = SessionState::kCreated;
   std::string error_, results_error_;
+  SessionTimes times_;
   std::chrono::milliseconds period_;
   std::size_t steps_done_ = 0;
   std::uint64_t late_steps_ = 0;

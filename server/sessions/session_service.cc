@@ -1,5 +1,7 @@
 #include "server/sessions/session_service.h"
 
+#include <atomic>
+
 #include "core/report/run_files.h"
 #include "server/errors/service_error.h"
 #include "server/log/logger.h"
@@ -10,6 +12,12 @@ namespace {
 ServiceError unknown_session(std::int64_t id) {
   return ServiceError(ServiceError::Kind::kNotFound, "Unknown session",
                       "no session with id " + std::to_string(id) + ": GET /api/sessions lists them");
+}
+
+ServiceError results_not_ready(std::int64_t id) {
+  return ServiceError(ServiceError::Kind::kConflict, "Results not ready",
+                      "results exist once the session has finished: watch its stream for the \"results\" frame, or "
+                      "poll GET /api/sessions/" + std::to_string(id) + " until results_ready is true");
 }
 
 // The run settings of a request over these words; a start outside the grid is the client's mistake.
@@ -68,12 +76,23 @@ SessionInfo SessionService::create(const SessionRequest& request) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (shut_down_) throw ServiceError(ServiceError::Kind::kUnavailable, "Shutting down", "the server is stopping");
-    if (sessions_.size() >= options_.max_sessions)
-      throw ServiceError(ServiceError::Kind::kBusy, "Too many sessions",
-                         "the server holds " + std::to_string(options_.max_sessions) +
-                             " sessions, its limit: delete finished ones first");
-    const std::int64_t id = context_.store ? context_.store->insert(request.map_id, request.values, "created") : next_id_;
-    s = std::make_shared<Session>(id, request, std::move(settings), std::move(words), context_);
+    if (sessions_.size() >= options_.max_stored_sessions)
+      throw ServiceError(ServiceError::Kind::kStorageFull, "Too many stored sessions",
+                         "the server keeps at most " + std::to_string(options_.max_stored_sessions) +
+                             " sessions, ended ones included (--max-stored-sessions): delete some (their results "
+                             "first, as one archive: GET /api/sessions/{id}/results.zip)");
+    std::size_t active = 0;
+    for (const auto& [id, other] : sessions_) active += !has_ended(other->state());
+    if (active >= options_.max_sessions)
+      throw ServiceError(ServiceError::Kind::kBusy, "Too many active sessions",
+                         std::to_string(active) + " sessions are created, running, paused or interrupted, the "
+                             "server's limit (--max-sessions; finished ones do not count): retry once one ends, "
+                             "or stop one");
+    SessionTimes times;
+    times.created_at = utc_now();
+    const std::int64_t id =
+        context_.store ? context_.store->insert(request.map_id, request.values, "created", times) : next_id_;
+    s = std::make_shared<Session>(id, request, std::move(settings), std::move(words), context_, std::move(times));
     sessions_[id] = s;
     next_id_ = std::max(next_id_, id + 1);
   }
@@ -107,6 +126,56 @@ std::vector<SessionInfo> SessionService::list(std::optional<std::int64_t> map) c
   return out;
 }
 
+SessionPage SessionService::page(const SessionFilter& f) const {
+  std::vector<std::shared_ptr<Session>> chosen;
+  SessionPage out;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = sessions_.upper_bound(f.after); it != sessions_.end(); ++it) {
+      const Session& s = *it->second;
+      if ((f.map_id && s.map_id() != *f.map_id) || (f.planner && s.planner() != *f.planner) ||
+          (f.state && s.state() != *f.state))
+        continue;
+      if (chosen.size() == f.limit) {  // one more matches: there is a next page
+        out.next_after = chosen.back()->id();
+        break;
+      }
+      chosen.push_back(it->second);
+    }
+  }
+  out.sessions.reserve(chosen.size());
+  for (const auto& s : chosen) out.sessions.push_back(s->info(f.with_last_step));
+  return out;
+}
+
+void SessionService::require_map(std::int64_t map) const {
+  if (!context_.maps.exists(map))
+    throw ServiceError(ServiceError::Kind::kNotFound, "Unknown map",
+                       "no map with id " + std::to_string(map) + ": GET /api/maps lists them");
+}
+
+void SessionService::remove_sessions_of(std::int64_t map, std::function<void()> done) {
+  std::vector<std::int64_t> ids;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, s] : sessions_)
+      if (s->map_id() == map) ids.push_back(id);
+  }
+  if (ids.empty()) return done();
+  auto left = std::make_shared<std::atomic<std::size_t>>(ids.size());
+  auto last = std::make_shared<std::function<void()>>(std::move(done));
+  for (const std::int64_t id : ids) {
+    const auto one_done = [left, last] {
+      if (--*left == 0) (*last)();
+    };
+    try {
+      remove(id, one_done);
+    } catch (const ServiceError&) {
+      one_done();  // deleted meanwhile by another request
+    }
+  }
+}
+
 SessionSnapshot SessionService::snapshot(std::int64_t id) const { return find(id)->snapshot(); }
 std::string SessionService::label_grid(std::int64_t id) const { return find(id)->label_grid(); }
 
@@ -133,15 +202,24 @@ std::filesystem::path SessionService::results_file(std::int64_t id, const std::s
   if (!known)
     throw ServiceError(ServiceError::Kind::kNotFound, "Unknown result", "'" + name + "' is not a result: use " + names);
   const auto file = s->results_file(name);
-  if (!file)
-    throw ServiceError(ServiceError::Kind::kConflict, "Results not ready",
-                       "results exist once the session has finished and its map is labelled: watch for the "
-                       "\"results\" frame or poll this URL");
+  if (!file) throw results_not_ready(id);
   std::error_code ec;
   if (!std::filesystem::exists(*file, ec))
     throw ServiceError(ServiceError::Kind::kNotFound, "No such result",
                        "this session has no " + name + " (truth.png needs the map's labels)");
   return *file;
+}
+
+std::vector<std::pair<std::string, std::filesystem::path>> SessionService::results_files(std::int64_t id) const {
+  const auto s = find(id);
+  std::vector<std::pair<std::string, std::filesystem::path>> out;
+  for (const char* name : kRunFiles) {
+    const auto file = s->results_file(name);
+    if (!file) throw results_not_ready(id);
+    std::error_code ec;
+    if (std::filesystem::exists(*file, ec)) out.emplace_back(name, *file);  // truth.png needs the map's labels
+  }
+  return out;
 }
 
 void SessionService::remove(std::int64_t id, std::function<void()> done) {
@@ -187,12 +265,14 @@ void SessionService::restore() {
         auto words = context_.maps.words(r.map_id, request.cell_px());
         if (!words) throw std::runtime_error("its map is gone or its words could not be extracted");
         const auto state = parse_session_state(r.state).value_or(SessionState::kFailed);
-        auto s = std::make_shared<Session>(r.id, request, settings_of(request, words->grid()), words, context_);
+        auto s = std::make_shared<Session>(r.id, request, settings_of(request, words->grid()), words, context_, r.times);
         add(s);
         s->replay(static_cast<std::size_t>(r.steps_done), state, r.error, one_done);
       } catch (const std::exception& e) {
         log_warn("sessions", "session " + std::to_string(r.id) + " could not be restored: " + e.what());
-        context_.store->update(r.id, "failed", r.steps_done, std::string("could not be restored: ") + e.what());
+        SessionTimes times = r.times;
+        if (times.finished_at.empty()) times.finished_at = utc_now();
+        context_.store->update(r.id, "failed", r.steps_done, std::string("could not be restored: ") + e.what(), times);
         one_done();
       }
     });

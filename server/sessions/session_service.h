@@ -15,7 +15,11 @@
 namespace curio::server {
 
 struct SessionServiceOptions {
-  std::size_t max_sessions = 64;
+  // Sessions that have not ended (created, running, paused, interrupted) hold
+  // a model in memory and a place on the workers' timers; ended ones hold only
+  // their view and their files. Each has its own limit.
+  std::size_t max_sessions = 64;            // not ended, at once
+  std::size_t max_stored_sessions = 10000;  // in all, ended ones included
   std::filesystem::path results_dir;  // empty: no results
   std::filesystem::path batch_cache;
 };
@@ -41,12 +45,20 @@ class SessionService {
   SessionInfo set_period(std::int64_t id, std::chrono::milliseconds period);
   SessionInfo info(std::int64_t id) const;
   std::vector<SessionInfo> list(std::optional<std::int64_t> map = std::nullopt) const;
+  // One page of a filtered listing, in id order.
+  SessionPage page(const SessionFilter& filter) const;
+  // ServiceError kNotFound unless the map exists (sessions outlive no map: see remove_sessions_of).
+  void require_map(std::int64_t map) const;
+  // Deletes every session of a map; done() once all their files and records are gone.
+  void remove_sessions_of(std::int64_t map, std::function<void()> done);
   SessionSnapshot snapshot(std::int64_t id) const;
   std::string label_grid(std::int64_t id) const;
   CellView cell(std::int64_t id, int col, int row) const;
   // A finished session's result file (summary.json, path.csv, ...); kNotFound for an
   // unknown name, kConflict while the results are not ready.
   std::filesystem::path results_file(std::int64_t id, const std::string& name) const;
+  // Every result file a finished session has (name, path); kConflict while not ready.
+  std::vector<std::pair<std::string, std::filesystem::path>> results_files(std::int64_t id) const;
   // Forgets the session at once; done() once its files and record are gone.
   void remove(std::int64_t id, std::function<void()> done = {});
   bool exists(std::int64_t id) const;

@@ -51,8 +51,8 @@ const std::vector<SessionState>& all_session_states() {
 
 const std::vector<SessionTransition>& session_transitions() {
   static const std::vector<SessionTransition> rules = {
-      {S::kCreated, A::kStart, S::kRunning},      {S::kCreated, A::kResume, S::kRunning},
-      {S::kCreated, A::kStep, S::kPaused},        {S::kCreated, A::kStop, S::kFinished},
+      {S::kCreated, A::kStart, S::kRunning},      {S::kCreated, A::kStep, S::kPaused},
+      {S::kCreated, A::kStop, S::kFinished},
       {S::kRunning, A::kPause, S::kPaused},       {S::kRunning, A::kStop, S::kFinished},
       {S::kPaused, A::kResume, S::kRunning},      {S::kPaused, A::kStep, S::kPaused},
       {S::kPaused, A::kStop, S::kFinished},       {S::kInterrupted, A::kResume, S::kRunning},

@@ -3,7 +3,9 @@
 // rules, and lists the actions allowed now in every session's info, so the
 // web client never keeps a copy of them.
 //
-//   created ──start/resume──▶ running ──pause──▶ paused ──resume──▶ running
+//   created ──start──▶ running ──pause──▶ paused ──resume──▶ running
+//   (start only begins a session and resume only continues one, so a script
+//   reads from `actions` which of the two a session takes)
 //   created/paused/interrupted ──step──▶ paused (one step, then wait)
 //   running ──(last step)──▶ finished; any but ended ──stop──▶ finished
 //   running ──(server stops)──▶ interrupted ──resume──▶ running

@@ -12,6 +12,7 @@
 #include "core/explore/run_evaluation.h"
 #include "core/params/parameter.h"
 #include "server/sessions/session_state.h"
+#include "server/store/session_store.h"
 
 namespace curio::server {
 
@@ -51,7 +52,25 @@ struct SessionInfo {
   bool has_truth = false;
   bool results_ready = false;
   std::string results_error;  // why the results could not be computed
-  std::optional<StepView> last_step;
+  bool results_pending = false;  // ended, and its results are still being computed
+  SessionTimes times;
+  std::optional<StepView> last_step;  // absent in compact listings
+};
+
+// Which sessions a listing wants: filters, a page after a cursor (ids in
+// ascending order), and whether each carries its last step (large).
+struct SessionFilter {
+  std::optional<std::int64_t> map_id;
+  std::optional<SessionState> state;
+  std::optional<std::string> planner;
+  std::int64_t after = 0;  // only ids above this: the previous page's cursor
+  std::size_t limit = 100;
+  bool with_last_step = false;
+};
+
+struct SessionPage {
+  std::vector<SessionInfo> sessions;
+  std::optional<std::int64_t> next_after;  // the cursor of the next page, if there are more
 };
 
 struct SessionSnapshot {

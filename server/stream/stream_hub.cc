@@ -54,7 +54,7 @@ void StreamHub::publish_binary(std::int64_t session, std::string bytes) {
   for (auto& v : targets) v->deliver(frame);
 }
 
-void StreamHub::close_session(std::int64_t session, const std::string& reason) {
+void StreamHub::close_session(std::int64_t session, const std::string& reason, CloseKind kind) {
   std::vector<std::shared_ptr<Viewer>> targets;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -63,7 +63,7 @@ void StreamHub::close_session(std::int64_t session, const std::string& reason) {
         if (auto v = weak.lock()) targets.push_back(std::move(v));
     viewers_.erase(session);
   }
-  for (auto& v : targets) v->close(reason);
+  for (auto& v : targets) v->close(reason, kind);
 }
 
 void StreamHub::close_all(const std::string& reason) {

@@ -20,13 +20,17 @@ namespace curio::server {
 using Frame = std::shared_ptr<const std::string>;
 inline bool is_text_frame(const std::string& f) { return !f.empty() && f.front() == '{'; }
 
+// Why viewers are let go: the session is gone or the server stops (close code
+// 1001, going away), or the session has ended and said all it will (1000, normal).
+enum class CloseKind { kGone, kEnded };
+
 class Viewer {
  public:
   virtual ~Viewer() = default;
   // Called from any thread; the viewer queues (bounded) and writes on its own strand.
   virtual void deliver(Frame frame) = 0;
-  // The session is gone (deleted or the server stops): send a goodbye and close.
-  virtual void close(const std::string& reason) = 0;
+  // After the frames already queued, a goodbye and a close of that kind.
+  virtual void close(const std::string& reason, CloseKind kind) = 0;
 };
 
 class StreamHub {
@@ -37,7 +41,7 @@ class StreamHub {
   std::uint64_t publish(std::int64_t session, const std::string& type, const std::string& payload_json);
   // Sends a binary frame as it is (no envelope, no sequence number).
   void publish_binary(std::int64_t session, std::string bytes);
-  void close_session(std::int64_t session, const std::string& reason);
+  void close_session(std::int64_t session, const std::string& reason, CloseKind kind = CloseKind::kGone);
   void close_all(const std::string& reason);
   std::size_t viewers() const;
   std::uint64_t last_sequence(std::int64_t session) const;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json/json_text.h"
+#include "server/http/api_version.h"
 
 namespace curio::server {
 
@@ -39,9 +40,9 @@ ViewerRequest parse_viewer_message(std::string_view text, bool is_text, std::str
 }
 
 WebsocketViewer::WebsocketViewer(beast::tcp_stream&& stream, StreamHub& hub, std::int64_t session, Snapshot snapshot,
-                                 Snapshot grid, QueueLimits queue)
+                                 Snapshot grid, Ending ending, QueueLimits queue)
     : ws_(std::move(stream)), hub_(hub), session_(session), snapshot_(std::move(snapshot)), grid_(std::move(grid)),
-      queue_(queue) {}
+      ending_(std::move(ending)), queue_(queue) {}
 
 WebsocketViewer::~WebsocketViewer() { hub_.unsubscribe(session_, this); }
 
@@ -49,10 +50,17 @@ void WebsocketViewer::start(Request upgrade) {
   beast::get_lowest_layer(ws_).expires_never();
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.read_message_max(64 * 1024);
+  ws_.set_option(websocket::stream_base::decorator(
+      [](websocket::response_type& res) { res.set(kApiVersionHeader, kApiVersion); }));
   ws_.async_accept(upgrade, [self = shared_from_this()](beast::error_code ec) {
     if (ec) return;
+    // Subscribed before the ending is judged: results published meanwhile reach this viewer.
     self->hub_.subscribe(self->session_, self);
     self->send_snapshot();
+    if (const auto last = self->ending_ ? self->ending_() : std::nullopt) {
+      if (!last->empty()) self->queue_.push(std::make_shared<const std::string>(*last));
+      self->close("the session has ended", CloseKind::kEnded);
+    }
     self->read_next();
   });
 }
@@ -95,9 +103,10 @@ void WebsocketViewer::deliver(Frame frame) {
   });
 }
 
-void WebsocketViewer::close(const std::string& reason) {
-  net::post(ws_.get_executor(), [self = shared_from_this(), reason] {
+void WebsocketViewer::close(const std::string& reason, CloseKind kind) {
+  net::post(ws_.get_executor(), [self = shared_from_this(), reason, kind] {
     if (self->closing_) return;
+    self->close_code_ = kind == CloseKind::kEnded ? websocket::close_code::normal : websocket::close_code::going_away;
     self->queue_.push(
         std::make_shared<const std::string>(json_text({{"type", "goodbye"}, {"session", self->session_}, {"reason", reason}})));
     self->closing_ = true;
@@ -109,7 +118,7 @@ void WebsocketViewer::write_next() {
   if (writing_) return;
   const auto frame = queue_.pop();
   if (!frame) {
-    if (closing_) ws_.async_close(websocket::close_code::going_away, [self = shared_from_this()](beast::error_code) {});
+    if (closing_) ws_.async_close(close_code_, [self = shared_from_this()](beast::error_code) {});
     return;
   }
   writing_ = true;

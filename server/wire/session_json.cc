@@ -9,6 +9,8 @@ namespace {
 
 nlohmann::json coord(const CellCoord& c) { return nlohmann::json::array({c.col, c.row}); }
 
+nlohmann::json time_or_null(const std::string& t) { return t.empty() ? nlohmann::json(nullptr) : nlohmann::json(t); }
+
 }  // namespace
 
 nlohmann::json step_json(const StepView& v, const CellGrid& grid) {
@@ -37,7 +39,7 @@ nlohmann::json step_json(const StepView& v, const CellGrid& grid) {
           {"late_steps", v.late_steps}};
 }
 
-nlohmann::json session_json(const SessionInfo& i) {
+nlohmann::json session_json(const SessionInfo& i, bool with_last_step) {
   const CellGrid& grid = i.grid;
   nlohmann::json actions = nlohmann::json::array();
   for (const SessionAction a : i.actions) actions.push_back(to_string(a));
@@ -56,8 +58,16 @@ nlohmann::json session_json(const SessionInfo& i) {
                       {"params", json::values_json(run)},
                       {"has_truth", i.has_truth},
                       {"results_ready", i.results_ready},
-                      {"last_step", i.last_step ? step_json(*i.last_step, grid) : nlohmann::json(nullptr)},
-                      {"links", {{"self", self}, {"stream", self + "/stream"}, {"results", self + "/results/summary.json"}}}};
+                      {"created_at", time_or_null(i.times.created_at)},
+                      {"started_at", time_or_null(i.times.started_at)},
+                      {"finished_at", time_or_null(i.times.finished_at)},
+                      {"links",
+                       {{"self", self},
+                        {"map", "/api/maps/" + std::to_string(i.map_id)},
+                        {"stream", self + "/stream"},
+                        {"results", self + "/results/summary.json"},
+                        {"results_archive", self + "/results.zip"}}}};
+  if (with_last_step) j["last_step"] = i.last_step ? step_json(*i.last_step, grid) : nlohmann::json(nullptr);
   if (!i.results_error.empty()) j["results_error"] = i.results_error;
   return j;
 }

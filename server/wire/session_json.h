@@ -9,7 +9,8 @@
 namespace curio::server {
 
 nlohmann::json step_json(const StepView& step, const CellGrid& grid);
-nlohmann::json session_json(const SessionInfo& info);
+// with_last_step false: the compact form of a listing, without "last_step".
+nlohmann::json session_json(const SessionInfo& info, bool with_last_step = true);
 nlohmann::json snapshot_json(const SessionSnapshot& snapshot);
 nlohmann::json cell_json(const CellView& cell);
 

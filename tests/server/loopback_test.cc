@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "server/app/server_app.h"
+#include "server/http/api_version.h"
 #include "server/http/http_server.h"
 #include "tests/core/test_data.h"
 #include "tests/server/test_app.h"
@@ -83,6 +84,14 @@ TEST_F(Loopback, ServesTheApiAndTheStaticRoot) {
   const auto page = send(http::verb::get, "/");
   EXPECT_EQ(page.body(), "<p>curio</p>");
   EXPECT_EQ(send(http::verb::get, "/../data/curio.sqlite").result(), http::status::not_found);
+}
+
+TEST_F(Loopback, EveryResponseNamesTheApiVersion) {
+  const auto health = send(http::verb::get, "/api/health");
+  EXPECT_EQ(nlohmann::json::parse(health.body())["api_version"], kApiVersion);
+  for (const char* target : {"/api/health", "/api/nothing-here", "/", "/api/maps/x"})
+    EXPECT_EQ(send(http::verb::get, target)[kApiVersionHeader], kApiVersion) << target;
+  EXPECT_EQ(send(http::verb::post, "/api/maps")[kApiVersionHeader], kApiVersion);  // refused before any route
 }
 
 TEST_F(Loopback, UploadThenReadOverOneKeptAliveConnection) {

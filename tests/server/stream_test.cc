@@ -148,7 +148,7 @@ TEST_F(StreamTest, TwoViewersSeeIdenticalStepSequences) {
   EXPECT_EQ(hello_a["type"], "hello");
   EXPECT_EQ(hello_a["data"]["state"], "created");
   EXPECT_EQ(hello_b["data"]["grid"]["cols"], 6);
-  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume"));
+  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/start"));
   const auto collect = [](Client& c) {
     std::vector<nlohmann::json> steps;
     for (int i = 0; i < 100; ++i) {
@@ -190,7 +190,7 @@ TEST_F(StreamTest, PauseFreezesTheStream) {
   const int id = create_paused(100000);
   auto c = connect(id);
   EXPECT_EQ(c->read()["type"], "hello");
-  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume"));
+  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/start"));
   for (int steps = 0; steps < 3;)
     if (c->read()["type"] == "step") ++steps;
   app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/pause"));
@@ -212,7 +212,7 @@ TEST_F(StreamTest, PauseFreezesTheStream) {
 TEST_F(StreamTest, AViewerThatNeverReadsDoesNotStallTheSession) {
   const int id = create_paused(400);
   auto idle = connect(id);  // never reads
-  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/resume"));
+  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/start"));
   for (int i = 0; i < 4000; ++i) {
     if (body_json(app_->router().handle(request(http::verb::get, "/api/sessions/" + std::to_string(id))))["state"] ==
         "finished")
@@ -289,6 +289,67 @@ TEST_F(StreamTest, AResyncFloodIsThrottled) {
   }
   EXPECT_GE(refusals, 25);        // (how many the bucket refills meanwhile depends on the machine)
   EXPECT_LE(hellos, 1 + 4 + 2);  // the first, the burst, and what the time taken refills
+}
+
+TEST_F(StreamTest, AViewerOfAFinishedSessionGetsItsHelloResultsAndANormalClose) {
+  const int id = create_paused(4);
+  auto live = connect(id);  // watching while it runs: the results end its stream too
+  EXPECT_EQ(live->read()["type"], "hello");
+  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/start"));
+  const auto read_to_close = [](Client& c) {
+    std::vector<std::string> types;
+    try {
+      for (;;) types.push_back(c.read()["type"]);
+    } catch (const beast::system_error& e) {
+      EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
+    }
+    EXPECT_EQ(c.ws.reason().code, websocket::close_code::normal);
+    return types;
+  };
+  const auto seen = read_to_close(*live);
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen[seen.size() - 2], "results");
+  EXPECT_EQ(seen.back(), "goodbye");
+  for (int i = 0; i < 400 && !body_json(app_->router().handle(request(http::verb::get, "/api/sessions/" + std::to_string(id))))["results_ready"]; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // Joining afterwards: before, a hello and then silence on an open socket.
+  auto late = connect(id);
+  std::vector<nlohmann::json> frames;
+  try {
+    for (;;) frames.push_back(late->read());
+  } catch (const beast::system_error& e) {
+    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
+  }
+  EXPECT_EQ(late->ws.reason().code, websocket::close_code::normal);
+  std::vector<std::string> types;
+  for (const auto& f : frames) types.push_back(f["type"]);
+  EXPECT_EQ(types, (std::vector<std::string>{"hello", "grid", "results", "goodbye"}));
+  ASSERT_EQ(frames.size(), 4u);
+  EXPECT_EQ(frames[0]["data"]["state"], "finished");
+  EXPECT_EQ(frames[2]["data"]["session"], id);
+  EXPECT_TRUE(frames[2]["data"].contains("vs_batch"));
+  EXPECT_EQ(frames[3]["reason"], "the session has ended");
+}
+
+TEST_F(StreamTest, AForeignOriginIsA403ThatSaysWhy) {
+  const int id = create_paused(5);
+  beast::tcp_stream s(io_);
+  s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server_->port()));
+  http::request<http::string_body> req{http::verb::get, "/api/sessions/" + std::to_string(id) + "/stream", 11};
+  req.set(http::field::host, "127.0.0.1:" + std::to_string(server_->port()));
+  req.set(http::field::connection, "Upgrade");
+  req.set(http::field::upgrade, "websocket");
+  req.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+  req.set(http::field::sec_websocket_version, "13");
+  req.set(http::field::origin, "http://evil.example");
+  s.expires_after(std::chrono::seconds(10));
+  http::write(s, req);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> res;
+  http::read(s, buffer, res);
+  EXPECT_EQ(res.result(), http::status::forbidden);  // not a 404 naming the URL it used
+  EXPECT_EQ(res[http::field::content_type], "application/problem+json");
+  EXPECT_NE(res.body().find("http://evil.example"), std::string::npos) << res.body();
 }
 
 TEST_F(StreamTest, ForeignOriginsAndUnknownSessionsAreRefused) {

@@ -101,10 +101,14 @@ class AppTest : public ::testing::Test {
   // A server over the data folder (again, after close(): a restart).
   void open() {
     events_ = std::make_unique<RecordedEvents>();
-    app_ = std::make_unique<server::ServerApp>(test_options(dir_));
+    server::ServerOptions options = test_options(dir_);
+    customise(options);
+    app_ = std::make_unique<server::ServerApp>(options);
     app_->events().add(events_.get());
     app_->start();
   }
+  // A test's own limits and settings, before the server is built.
+  virtual void customise(server::ServerOptions&) {}
   void close() {
     app_.reset();
     events_.reset();

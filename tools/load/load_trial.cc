@@ -81,7 +81,7 @@ TrialFigures run_trial(const LoopbackAddress& server, const TrialConfig& c) {
   const std::int64_t start_us = steady_now_us();
   for (auto& s : sessions) {
     s.resumed_us = steady_now_us();
-    call("POST", "/api/sessions/" + std::to_string(s.id) + "/resume");
+    call("POST", "/api/sessions/" + std::to_string(s.id) + "/start");
   }
 
   const auto since_start = [&] { return static_cast<double>(steady_now_us() - start_us) / 1e6; };

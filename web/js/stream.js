@@ -128,7 +128,8 @@ export class SessionStream {
         break;
       case 'goodbye':
         this.handlers.goodbye?.(frame.reason);
-        if (/deleted/.test(frame.reason)) this.close();
+        // Deleted, or ended after its results (a normal close): nothing to reconnect to.
+        if (/deleted|has ended/.test(frame.reason)) this.close();
         break;
     }
   }

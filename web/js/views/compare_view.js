@@ -20,9 +20,12 @@ export function mountCompare(main, mapIdText, idsText = '') {
   const grid = h('div', {class: 'compare-grid'});
   const tableBox = h('div', {});
   const chartsBox = h('div', {class: 'charts'});
-  // Each action goes only to the sessions the server says allow it now.
-  const all = action => async () => {
-    for (const p of panels.filter(x => x.run.allows(action))) {
+  // Each session gets the first of the actions that the server says it allows now
+  // (Play: start a created session, resume a paused one).
+  const all = (...actions) => async () => {
+    for (const p of panels) {
+      const action = actions.find(a => p.run.allows(a));
+      if (!action) continue;
       try {
         const s = await API.control(p.id, action);
         p.run.applyState(s.state, s.error, s.actions);
@@ -35,7 +38,7 @@ export function mountCompare(main, mapIdText, idsText = '') {
     h('p', {class: 'crumbs'}, h('a', {href: '#/'}, 'Maps'), ' / ', h('a', {href: `#/maps/${mapId}`, id: 'map-link'}, `map ${mapId}`), ' / compare'),
     h('h1', {}, 'Compare sessions'),
     h('div', {class: 'controls', role: 'toolbar', 'aria-label': 'Controls for every session'},
-      h('button', {type: 'button', onclick: all('resume')}, 'Play all'),
+      h('button', {type: 'button', onclick: all('start', 'resume')}, 'Play all'),
       h('button', {type: 'button', onclick: all('pause')}, 'Pause all'),
       h('button', {type: 'button', onclick: all('step')}, 'Step all')),
     ids.length ? grid : h('p', {}, 'No sessions chosen: start some from the map\'s page.'),
