@@ -1,18 +1,26 @@
 openapi: 3.0.3
 info:
   title: Curio API
-  version: 0.1.0
+  version: 0.2.0
   description: >
     Curio turns map images into terrain models learned by a curious simulated robot.
     This document covers what curio-server serves today: maps, exploration sessions, health,
     metrics, the planner catalogue, WebSocket streams and session results.
-    Every error is application/problem+json with a title and a detail that says how to fix it.
+    Every response carries the header Curio-API-Version (this document's version; also in
+    /api/health). Every error is application/problem+json (Problem): a title, a detail that says
+    how to fix it and, when one request field or query parameter is at fault, `field` naming it.
+    Besides the errors listed per operation, any request may be refused from its header alone:
+    400 (no Host, a target that is not UTF-8, an unknown query parameter), 401 (with --token, a
+    change or stream without the token), 403 (a browser page of another origin), 421 (an unknown
+    Host name), 413 (a body over the route's limit), 431 (headers over --max-header-kib), 503 (too
+    many connections or uploads, with Retry-After). tests/api/ checks live responses against
+    the schemas below, every field included.
 servers:
   - url: http://127.0.0.1:8080
 paths:
   /api/health:
     get:
-      summary: Liveness and a count of stored maps
+      summary: Liveness, a count of stored maps, the server's and the API's versions
       responses:
         "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Health"}}}}
   /api/metrics:
@@ -59,9 +67,15 @@ paths:
         "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Map"}}}}
         "404": {$ref: "#/components/responses/Problem"}
     delete:
-      summary: Delete a map and its files
+      summary: >
+        Delete a map and its files. A map that sessions use is a 409 that says so, unless the
+        request asks for its sessions to be deleted with it (?with_sessions=true: their files and
+        records go first)
+      parameters:
+        - {name: with_sessions, in: query, required: false, schema: {type: string, enum: ["true", "false"], default: "false"}}
       responses:
         "204": {description: Deleted}
+        "400": {$ref: "#/components/responses/Problem"}
         "404": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
   /api/maps/{id}/labels:
@@ -106,22 +120,40 @@ paths:
     get:
       summary: Every session parameter with its default and range (or choices), as POST /api/sessions checks them
       responses:
-        "200": {description: OK, content: {application/json: {schema: {type: object, properties: {parameters: {type: array, items: {type: object}}}}}}}
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/SessionParameters"}}}}
   /api/sessions:
     get:
-      summary: All exploration sessions
+      summary: >
+        Exploration sessions in id order, a page at a time, filtered by map, state and planner;
+        compact (no last_step) unless ?include=last_step. Follow `next` (or pass next_cursor as
+        ?cursor=) for the next page. Unknown parameters are refused by name (400).
+      parameters:
+        - {name: map_id, in: query, required: false, schema: {type: integer, minimum: 1}}
+        - {name: state, in: query, required: false, schema: {$ref: "#/components/schemas/SessionState"}}
+        - {name: planner, in: query, required: false, schema: {$ref: "#/components/schemas/PlannerName"}}
+        - {name: limit, in: query, required: false, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
+        - {name: cursor, in: query, required: false, description: "next_cursor of the previous page (opaque)", schema: {type: string}}
+        - {name: include, in: query, required: false, schema: {type: string, enum: [last_step]}}
       responses:
-        "200": {description: OK, content: {application/json: {schema: {type: object, properties: {sessions: {type: array, items: {$ref: "#/components/schemas/Session"}}}}}}}
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/SessionList"}}}}
+        "400": {$ref: "#/components/responses/Problem"}
     post:
-      summary: Create (and by default start) an exploration session on a ready map
+      summary: >
+        Create (and by default start) an exploration session on a ready map. Sessions not yet
+        ended (created, running, paused, interrupted) are limited by --max-sessions (503 with
+        Retry-After when reached; finished ones do not count), all stored ones by
+        --max-stored-sessions (507: delete some, after fetching their results.zip)
       requestBody:
         required: true
         content: {application/json: {schema: {$ref: "#/components/schemas/SessionParams"}}}
       responses:
         "201": {description: Created, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
+        "400": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
+        "415": {$ref: "#/components/responses/Problem"}
         "422": {$ref: "#/components/responses/Problem"}
-        "503": {$ref: "#/components/responses/Problem"}
+        "503": {$ref: "#/components/responses/Busy"}
+        "507": {$ref: "#/components/responses/Problem"}
   /api/sessions/{id}:
     parameters: [{$ref: "#/components/parameters/SessionId"}]
     get:
@@ -133,10 +165,12 @@ paths:
       summary: Change the step period of a session (the speed control), running or not; kept across restarts
       requestBody:
         required: true
-        content: {application/json: {schema: {type: object, required: [period_ms], properties: {period_ms: {type: integer, minimum: 1, maximum: 600000}}}}}
+        content: {application/json: {schema: {type: object, additionalProperties: false, required: [period_ms], properties: {period_ms: {type: integer, minimum: 0, maximum: 600000, description: "0: as fast as possible (budget mode only)"}}}}}
       responses:
         "200": {description: Changed, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
+        "400": {$ref: "#/components/responses/Problem"}
         "404": {$ref: "#/components/responses/Problem"}
+        "415": {$ref: "#/components/responses/Problem"}
         "422": {$ref: "#/components/responses/Problem"}
     delete:
       summary: Stop and forget a session
@@ -157,15 +191,23 @@ paths:
         whichever the planner), topic weights, path perplexity, online_vs_truth (MI/NMI of the visited
         cells' online labels against the truth, null without labels), topic_colours (K "#rrggbb",
         aligned to the truth's classes), late_steps (overran steps before this one)), "state"
-        (data.state, data.error), "results" (data = summary.json),
-        "dropped" (count of frames this viewer missed), "goodbye" (reason) before the server closes.
+        (data.state, data.error, data.actions), "results" (data = summary.json, or {error} when
+        the results could not be computed), "dropped" (count of frames this viewer missed),
+        "error" (detail: a client message that was not {"type":"resync"}), "goodbye" (reason)
+        before the server closes. A session's stream ends after its results: "goodbye" with reason
+        "the session has ended" and a normal close (1000); a viewer joining a session that has
+        ended gets its hello, the results frame and that close. Other closes (deleted, the server
+        stops) are 1001.
         After each step (and after a hello) comes a binary frame with the online label grid:
         "CLG1", u32 session, u32 steps done, u16 cols, u16 rows, then cols*rows u16 labels,
-        row-major, little-endian, 65535 for cells not yet visited. Browsers must be same-origin;
-        with --token, add ?token=.
+        row-major, little-endian, 65535 for cells not yet visited. Browsers must be same-origin
+        (a page of another origin gets a 403 that says so); with --token, add ?token=.
       responses:
         "101": {description: Switching protocols}
+        "401": {$ref: "#/components/responses/Problem"}
+        "403": {$ref: "#/components/responses/Problem"}
         "404": {$ref: "#/components/responses/Problem"}
+        "503": {$ref: "#/components/responses/Busy"}
   /api/sessions/{id}/cells/{col}/{row}:
     parameters:
       - {$ref: "#/components/parameters/SessionId"}
@@ -191,21 +233,42 @@ paths:
         labelling.png (Z_p with a legend), truth.png (the ground truth in the same style and colours,
         when the map has labels), path.png (the path over the map), model.curio (docs/model-format.md)
       responses:
-        "200": {description: The file, as a download}
+        "200":
+          description: The file, as a download
+          content:
+            application/json: {schema: {$ref: "#/components/schemas/Summary"}}
+            text/csv: {schema: {type: string}}
+            image/png: {schema: {type: string, format: binary}}
+            application/octet-stream: {schema: {type: string, format: binary}}
+        "404": {$ref: "#/components/responses/Problem"}
+        "409": {$ref: "#/components/responses/Problem"}
+  /api/sessions/{id}/results.zip:
+    parameters: [{$ref: "#/components/parameters/SessionId"}]
+    get:
+      summary: >
+        Every result file of a finished session in one ZIP archive, under session-{id}/ (the same
+        bytes as /results/{file}; truth.png only when the map has labels)
+      responses:
+        "200": {description: The archive, as a download, content: {application/zip: {schema: {type: string, format: binary}}}}
         "404": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
   /api/maps/{id}/comparison:
     parameters: [{$ref: "#/components/parameters/MapId"}]
     get:
-      summary: Every session on the map with its state and, when finished, its MI and NMI figures
+      summary: Every session on the map (compact) with its state and, when finished, its MI and NMI figures
       responses:
-        "200": {description: OK, content: {application/json: {schema: {type: object}}}}
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Comparison"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
   /api/sessions/{id}/{action}:
     parameters:
       - {$ref: "#/components/parameters/SessionId"}
-      - {name: action, in: path, required: true, schema: {type: string, enum: [pause, resume, step, stop]}}
+      - {name: action, in: path, required: true, schema: {$ref: "#/components/schemas/SessionAction"}}
     post:
-      summary: Pause, resume, single-step (paused or created sessions) or stop a session (a stopped session that took steps gets the results of its path so far)
+      summary: >
+        Start a created session, pause a running one, resume a paused or interrupted one,
+        single-step (created, paused or interrupted) or stop one (a stopped session that took
+        steps gets the results of its path so far). Each session's `actions` lists those it
+        allows now; any other is a 409 naming them
       responses:
         "202": {description: Accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
         "404": {$ref: "#/components/responses/Problem"}
@@ -214,72 +277,285 @@ components:
   parameters:
     SessionId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
     MapId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
+  headers:
+    RetryAfter: {description: seconds to wait before retrying, schema: {type: integer, minimum: 1}}
   responses:
     Problem:
       description: What was wrong and how to fix it
       content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}
+    Busy:
+      description: A limit is reached for now; retry after Retry-After seconds
+      headers: {Retry-After: {$ref: "#/components/headers/RetryAfter"}}
+      content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}
   schemas:
     Problem:
       type: object
-      required: [title, status, detail]
+      required: [type, title, status, detail]
       properties:
-        type: {type: string}
+        type: {type: string, description: "about:blank"}
         title: {type: string}
-        status: {type: integer}
-        detail: {type: string}
+        status: {type: integer, minimum: 400, maximum: 599}
+        detail: {type: string, description: what was wrong and how to fix it}
+        field: {type: string, description: "the request field or query parameter at fault (\"steps\", \"planner_params.gamma\", \"limit\")"}
     Health:
       type: object
+      required: [status, maps, sessions_restored, version, api_version, kernel]
       properties:
         status: {type: string, enum: [ok]}
-        maps: {type: integer}
+        maps: {type: integer, minimum: 0}
         sessions_restored: {type: boolean, description: "false while stored sessions are still being rebuilt after a start (a missing session may yet appear)"}
+        version: {type: string, description: curio-server's own version}
+        api_version: {type: string, description: "this document's info.version, also sent as the Curio-API-Version header"}
+        kernel: {type: string, description: "the Gibbs kernel chosen at run time (avx512, portable, ...)"}
+    ParameterSpec:
+      type: object
+      description: One declared parameter, as the server checks it
+      required: [name, type, description, default]
+      properties:
+        name: {type: string}
+        type: {type: string, enum: [integer, number, string, boolean, cell, object]}
+        description: {type: string}
+        default: {nullable: true, description: "the default value (of the parameter's type), null when there is none"}
+        min: {type: number, nullable: true}
+        max: {type: number, nullable: true}
+        exclusive_min: {type: boolean, description: "the minimum itself is not allowed"}
+        enum: {type: array, items: {type: string}, description: the choices of a string parameter}
+        unit: {type: string}
+        required: {type: boolean}
+        by_planner:
+          type: object
+          description: "planner_params only: each planner's own parameters"
+          additionalProperties: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}
+    SessionParameters:
+      type: object
+      required: [parameters]
+      properties:
+        parameters: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}
     Planners:
       type: object
+      required: [planners]
       properties:
         planners:
           type: array
           items:
             type: object
+            required: [name, description, params]
             properties:
-              name: {type: string}
+              name: {$ref: "#/components/schemas/PlannerName"}
               description: {type: string}
-              params:
-                type: array
-                items:
-                  type: object
-                  properties:
-                    name: {type: string}
-                    default: {type: number}
-                    min: {type: number}
-                    max: {type: number}
-                    description: {type: string}
-    MapList:
+              params: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}
+    PlannerName: {type: string, enum: [random-walk, stochastic-coverage, word-perplexity, topic-perplexity, lawnmower, word-surprise]}
+    SessionState: {type: string, enum: [created, running, paused, finished, failed, interrupted]}
+    SessionAction: {type: string, enum: [start, pause, resume, step, stop]}
+    Coord: {type: array, items: {type: integer, minimum: 0}, minItems: 2, maxItems: 2, description: "[col, row]"}
+    Time: {type: string, format: date-time, nullable: true, description: "UTC, ISO 8601; null: not yet"}
+    Agreement:
       type: object
-      properties: {maps: {type: array, items: {$ref: "#/components/schemas/Map"}}}
-    SessionParams:
-      type: object
-      required: [map_id]
+      nullable: true
+      description: mutual information (bits) and normalised MI of two labellings; null when one is missing
+      required: [mi_bits, nmi]
       properties:
-        map_id: {type: integer}
+        mi_bits: {type: number}
+        nmi: {type: number}
+    WordsAndCells:
+      type: object
+      required: [words, cells]
+      properties:
+        words: {$ref: "#/components/schemas/Agreement"}
+        cells: {$ref: "#/components/schemas/Agreement"}
+    RunParams:
+      type: object
+      description: every run parameter, defaults filled (GET /api/session-parameters)
+      properties: &run_params
         cell_px: {type: integer, minimum: 4, maximum: 256, default: 16, description: "cell size; the map's words are regrouped once per size"}
-        planner: {type: string, enum: [random-walk, stochastic-coverage, word-perplexity, topic-perplexity, lawnmower, word-surprise], default: topic-perplexity}
+        planner: {$ref: "#/components/schemas/PlannerName"}
         planner_params: {type: object, additionalProperties: {type: number}, description: "declared ranges: GET /api/planners"}
         K: {type: integer, minimum: 1, maximum: 1024, default: 16}
         alpha: {type: number, exclusiveMinimum: true, minimum: 0, default: 0.1}
         beta: {type: number, exclusiveMinimum: true, minimum: 0, default: 0.1}
         delta: {type: integer, minimum: 0, maximum: 64, default: 1}
+        neighbourhood: {type: string, enum: [cross, square], default: cross}
+        initialisation: {type: string, enum: [uniform, sequential], default: uniform}
         tau: {type: number, minimum: 0, maximum: 1, default: 0.5}
         mode: {type: string, enum: [budget, wall-clock], default: budget}
         budget: {type: integer, minimum: 1, maximum: 1000000000, default: 1000000}
-        period_ms: {type: integer, minimum: 1, maximum: 600000, default: 200}
-        steps: {type: integer, minimum: 1, maximum: 100000, default: 80}
+        period_ms: {type: integer, minimum: 0, maximum: 600000, default: 200, description: "time between steps; 0: as fast as possible, never counted late (budget mode only)"}
+        steps: {type: integer, minimum: 1, maximum: 1000000, default: 80}
         seed: {type: integer, minimum: 0, default: 1}
-        start: {type: array, items: {type: integer}, minItems: 2, maxItems: 2, description: "[col, row]; drawn from the seed if absent"}
-        autostart: {type: boolean, default: true}
+        start: {$ref: "#/components/schemas/Coord"}
+        labelling_sweeps: {type: integer, minimum: 0, maximum: 10000, default: 20}
+        batch_sweeps: {type: integer, minimum: 1, maximum: 100000, default: 100}
+    SessionParams:
+      type: object
+      required: [map_id]
+      properties:
+        <<: *run_params
+        map_id: {type: integer, minimum: 1}
+        autostart: {type: boolean, default: true, description: "false: the session waits in state created for a start"}
+    Candidate:
+      type: object
+      required: [cell, weight, perplexity]
+      properties:
+        cell: {$ref: "#/components/schemas/Coord"}
+        weight: {type: number}
+        perplexity: {type: number, description: the planner's own score}
+        word_perplexity: {type: number, description: Eq. 7}
+        topic_perplexity: {type: number, description: Eq. 8}
+    Step:
+      type: object
+      nullable: true
+      description: one step (the "step" frames' data; a session's last_step)
+      required: [step, cell, revisit, labels, candidates, next, topic_weights, path_word_perplexity, refinement_tokens, refine_ms, plan_ms, online_vs_truth, topic_colours, late_steps]
+      properties:
+        step: {type: integer, minimum: 0}
+        cell: {$ref: "#/components/schemas/Coord"}
+        revisit: {type: boolean}
+        labels: {type: array, items: {type: integer}, description: the topics of the cell's words after refinement}
+        candidates: {type: array, items: {$ref: "#/components/schemas/Candidate"}}
+        next: {$ref: "#/components/schemas/Coord"}
+        topic_weights: {type: array, items: {type: number}}
+        path_word_perplexity: {type: number}
+        refinement_tokens: {type: integer}
+        refine_ms: {type: number}
+        plan_ms: {type: number}
+        online_vs_truth: {$ref: "#/components/schemas/Agreement"}
+        topic_colours: {type: array, items: {type: string}, description: "K \"#rrggbb\", aligned to the truth's classes"}
+        late_steps: {type: integer, description: late steps before this one}
+    SessionLinks:
+      type: object
+      required: [self, map, stream, results, results_archive]
+      properties:
+        self: {type: string}
+        map: {type: string}
+        stream: {type: string, description: the WebSocket stream}
+        results: {type: string, description: summary.json (409 until results_ready)}
+        results_archive: {type: string, description: every result file as one ZIP}
+    Session:
+      type: object
+      required: [id, map_id, state, actions, error, steps_done, cell_px, late_steps, params, has_truth, results_ready, created_at, started_at, finished_at, links]
+      properties: &session_properties
+        id: {type: integer}
+        map_id: {type: integer}
+        state: {$ref: "#/components/schemas/SessionState"}
+        actions: {type: array, items: {$ref: "#/components/schemas/SessionAction"}, description: "the actions it allows now (a created session: start, step, stop)"}
+        error: {type: string, description: why it failed ("" otherwise)}
+        steps_done: {type: integer, minimum: 0}
+        cell_px: {type: integer}
+        late_steps: {type: integer, minimum: 0, description: steps that ended after their slot (never with period_ms 0)}
+        params: {$ref: "#/components/schemas/RunParams"}
+        has_truth: {type: boolean, description: "the map had labels at the first step: steps carry online_vs_truth"}
+        results_ready: {type: boolean, description: "the results files exist (after a finished session's \"results\" frame)"}
+        results_error: {type: string, description: why the results could not be computed (absent otherwise)}
+        created_at: {$ref: "#/components/schemas/Time"}
+        started_at: {$ref: "#/components/schemas/Time"}
+        finished_at: {$ref: "#/components/schemas/Time"}
+        links: {$ref: "#/components/schemas/SessionLinks"}
+        last_step: {$ref: "#/components/schemas/Step"}
+    SessionList:
+      type: object
+      required: [sessions, next_cursor, next]
+      properties:
+        sessions: {type: array, items: {$ref: "#/components/schemas/Session"}}
+        next_cursor: {type: string, nullable: true, description: "pass as ?cursor= for the next page; null on the last"}
+        next: {type: string, nullable: true, description: "the next page's URL, with this request's filters"}
+    ComparisonRow:
+      type: object
+      required: [id, map_id, state, steps_done, params, results_ready]
+      properties:
+        <<: *session_properties
+        vs_truth: {$ref: "#/components/schemas/SummaryVsTruth"}
+        vs_batch: {$ref: "#/components/schemas/WordsAndCells"}
+        batch_vs_truth: {$ref: "#/components/schemas/WordsAndCells"}
+    Comparison:
+      type: object
+      required: [map_id, sessions]
+      properties:
+        map_id: {type: integer}
+        sessions: {type: array, items: {$ref: "#/components/schemas/ComparisonRow"}}
+    Snapshot:
+      type: object
+      description: the "hello" frames' data
+      properties:
+        <<: *session_properties
+        path: {type: array, items: {$ref: "#/components/schemas/Coord"}}
+        grid: {type: object, required: [cols, rows, cell_px], properties: {cols: {type: integer}, rows: {type: integer}, cell_px: {type: integer}}}
+        history:
+          type: array
+          items:
+            type: object
+            required: [step, cell, path_word_perplexity, online_vs_truth]
+            properties:
+              step: {type: integer}
+              cell: {$ref: "#/components/schemas/Coord"}
+              path_word_perplexity: {type: number}
+              online_vs_truth: {$ref: "#/components/schemas/Agreement"}
+        seen: {type: array, items: {type: array, items: {type: number}, minItems: 6, maxItems: 6}, description: "[col, row, step, planner's perplexity, word perplexity, topic perplexity]"}
+        topic_colours: {type: array, items: {type: string}}
+    SummaryVsTruth:
+      type: object
+      required: [words, cells, random_labels_words]
+      properties:
+        words: {$ref: "#/components/schemas/Agreement"}
+        cells: {$ref: "#/components/schemas/Agreement"}
+        random_labels_words: {$ref: "#/components/schemas/Agreement"}
+    Summary:
+      type: object
+      description: "summary.json: a run's results, the same from `curio explore` and a session (the \"results\" frame's data)"
+      required: [source, curio, map, parameters, steps, distinct_cells, path, vs_truth, vs_batch, batch_vs_truth, over_steps, topics, timings_s, started_at, finished_at]
+      properties:
+        source: {type: object, description: "where it came from: a session's {session, map_id}, or the CLI's files", properties: {session: {type: integer}, map_id: {type: integer}, map: {type: string}, labels: {type: string}}}
+        curio: {type: object, required: [version, kernel], properties: {version: {type: string}, kernel: {type: string}}}
+        map:
+          type: object
+          required: [name, width, height, cell_px, cells, words, has_truth]
+          properties:
+            name: {type: string}
+            width: {type: integer}
+            height: {type: integer}
+            cell_px: {type: integer}
+            cells: {type: integer}
+            words: {type: integer}
+            has_truth: {type: boolean}
+        parameters: {$ref: "#/components/schemas/RunParams"}
+        steps: {type: integer}
+        distinct_cells: {type: integer}
+        path: {type: array, items: {$ref: "#/components/schemas/Coord"}}
+        vs_truth: {$ref: "#/components/schemas/SummaryVsTruth"}
+        vs_batch: {$ref: "#/components/schemas/WordsAndCells"}
+        batch_vs_truth: {$ref: "#/components/schemas/WordsAndCells"}
+        over_steps:
+          type: array
+          description: the same figures for the model as it was at eight checkpoints along the path
+          items:
+            type: object
+            required: [steps]
+            properties:
+              steps: {type: integer}
+              vs_truth: {$ref: "#/components/schemas/WordsAndCells"}
+              vs_batch: {$ref: "#/components/schemas/WordsAndCells"}
+        topics:
+          type: array
+          items:
+            type: object
+            required: [topic, colour, legend]
+            properties: {topic: {type: integer}, colour: {type: string}, legend: {type: string, description: "\"topic 3 = class 7\""}}
+        timings_s:
+          type: object
+          required: [words, exploration, refinement, planning, batch_reference, labelling]
+          properties:
+            words: {type: number}
+            exploration: {type: number}
+            refinement: {type: number}
+            planning: {type: number}
+            batch_reference: {type: number}
+            labelling: {type: number}
+        started_at: {type: string, format: date-time}
+        finished_at: {type: string, format: date-time}
     Cell:
       type: object
+      required: [cell, words, visits, label, topic_counts, seen]
       properties:
-        cell: {type: array, items: {type: integer}}
+        cell: {$ref: "#/components/schemas/Coord"}
         words: {type: integer}
         visits: {type: integer}
         label: {type: integer, nullable: true}
@@ -288,24 +564,15 @@ components:
           type: object
           nullable: true
           description: the cell as it looked when last scored as a candidate (null if never)
+          required: [step, planner, word_perplexity, topic_perplexity]
           properties: {step: {type: integer}, planner: {type: number}, word_perplexity: {type: number}, topic_perplexity: {type: number}}
-    Session:
+    MapList:
       type: object
-      properties:
-        id: {type: integer}
-        map_id: {type: integer}
-        state: {type: string, enum: [created, running, paused, finished, failed, interrupted]}
-        error: {type: string}
-        steps_done: {type: integer}
-        late_steps: {type: integer}
-        has_truth: {type: boolean, description: "the map had labels at the first step: steps carry online_vs_truth"}
-        results_ready: {type: boolean, description: "the results files exist (after a finished session's \"results\" frame)"}
-        params: {type: object}
-        last_step: {type: object, description: "position, the new cell's labels, candidates' weights and perplexities, topic weights, path perplexity"}
-        links: {type: object}
+      required: [maps]
+      properties: {maps: {type: array, items: {$ref: "#/components/schemas/Map"}}}
     Map:
       type: object
-      required: [id, name, width, height, status]
+      required: [id, name, width, height, file_bytes, format, status, progress, words, has_labels, created_at, links]
       properties:
         id: {type: integer}
         name: {type: string}
@@ -316,8 +583,18 @@ components:
         status: {type: string, enum: [extracting, ready, failed]}
         progress: {type: number, minimum: 0, maximum: 1}
         words: {type: integer}
-        error: {type: string}
+        error: {type: string, description: why extraction failed (absent otherwise)}
         has_labels: {type: boolean}
-        created_at: {type: string, format: date-time}
-        words_summary: {type: object}
-        links: {type: object}
+        created_at: {type: string}
+        words_summary:
+          type: object
+          description: "once ready: per extractor (orb, textons, ...) its words and seconds, and the grid"
+          properties:
+            cell_px: {type: integer}
+            cells: {type: integer}
+            vocabulary: {type: integer}
+          additionalProperties: {type: object, required: [words, seconds], properties: {words: {type: integer}, seconds: {type: number}}}
+        links:
+          type: object
+          required: [self, image, thumbnail, preview]
+          properties: {self: {type: string}, image: {type: string}, thumbnail: {type: string}, preview: {type: string}}

@@ -78,3 +78,10 @@ set_tests_properties(web_e2e PROPERTIES
   ENVIRONMENT "CURIO_BUILD_DIR=${CMAKE_BINARY_DIR};CURIO_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
   # It runs a server and a browser and reads the clock: alone, so other tests cannot starve it.
   RUN_SERIAL TRUE TIMEOUT 900)
+
+# The API's contract: live responses of curio-server against api/openapi.yaml
+# (Debian's python3-jsonschema and python3-yaml; scripts/install-deps.sh --test).
+add_test(NAME api_contract
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/openapi_live_test.py $<TARGET_FILE:curio-server>
+  $<TARGET_FILE:curio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(api_contract PROPERTIES TIMEOUT 300)

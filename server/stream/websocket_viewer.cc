@@ -67,7 +67,7 @@ void WebsocketViewer::start(Request upgrade) {
 
 void WebsocketViewer::send_snapshot() {
   const std::string snapshot = snapshot_();
-  if (snapshot.empty()) return close("the session no longer exists");
+  if (snapshot.empty()) return close("the session no longer exists", CloseKind::kGone);
   queue_.push(std::make_shared<const std::string>("{\"type\":\"hello\",\"session\":" + std::to_string(session_) +
                                                   ",\"seq\":" + std::to_string(hub_.last_sequence(session_)) +
                                                   ",\"data\":" + snapshot + "}"),

@@ -33,7 +33,7 @@ std::time_t modified_at(const std::filesystem::path& p) {
   std::error_code ec;
   const auto t = std::filesystem::last_write_time(p, ec);
   if (ec) return 0;
-  return std::chrono::system_clock::to_time_t(std::chrono::clock_cast<std::chrono::system_clock>(t));
+  return std::chrono::system_clock::to_time_t(std::chrono::file_clock::to_sys(t));
 }
 
 }  // namespace
