@@ -16,3 +16,8 @@ add_executable(curio_bench_server server_bench.cc)
 target_link_libraries(curio_bench_server PRIVATE curio_server_lib)
 target_compile_options(curio_bench_server PRIVATE ${CURIO_WARNINGS})
 target_compile_definitions(curio_bench_server PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(curio_bench_session_list session_list_bench.cc)
+target_link_libraries(curio_bench_session_list PRIVATE curio_server_lib benchmark::benchmark)
+target_compile_options(curio_bench_session_list PRIVATE ${CURIO_WARNINGS})
+target_compile_definitions(curio_bench_session_list PRIVATE CURIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

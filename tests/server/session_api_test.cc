@@ -139,7 +139,9 @@ TEST_F(SessionApiTest, ListingsFilterPageAndStayCompact) {
     const auto page = list(next.substr(std::string("/api/sessions").size()));
     for (int id : ids_of(page)) seen.push_back(id);
     next = page["next"].is_null() ? "" : page["next"].get<std::string>();
-    if (!next.empty()) EXPECT_NE(next.find("limit=2"), std::string::npos);
+    if (!next.empty()) {
+      EXPECT_NE(next.find("limit=2"), std::string::npos);
+    }
   }
   EXPECT_EQ(seen.size(), 6u);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
