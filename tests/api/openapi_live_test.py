@@ -59,7 +59,10 @@ def as_json_schema(node):
         return [as_json_schema(v) for v in node]
     if not isinstance(node, dict):
         return node
-    out = {k: as_json_schema(v) for k, v in node.items()}
+    out = {}
+    for k, v in node.items():
+        # A properties map names fields (one may be called "format"): only its values are schemas.
+        out[k] = {name: as_json_schema(sub) for name, sub in v.items()} if k == "properties" else as_json_schema(v)
     if out.pop("nullable", False):
         if "type" in out:
             out["type"] = [out["type"], "null"]

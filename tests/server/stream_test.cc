@@ -326,7 +326,7 @@ TEST_F(StreamTest, AViewerOfAFinishedSessionGetsItsHelloResultsAndANormalClose) 
   EXPECT_EQ(types, (std::vector<std::string>{"hello", "grid", "results", "goodbye"}));
   ASSERT_EQ(frames.size(), 4u);
   EXPECT_EQ(frames[0]["data"]["state"], "finished");
-  EXPECT_EQ(frames[2]["data"]["session"], id);
+  EXPECT_EQ(frames[2]["data"]["source"]["session"], id);
   EXPECT_TRUE(frames[2]["data"].contains("vs_batch"));
   EXPECT_EQ(frames[3]["reason"], "the session has ended");
 }
