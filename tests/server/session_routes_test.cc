@@ -313,7 +313,7 @@ TEST_F(SessionsTest, PeriodChangesWhileRunningAndSurvivesARestart) {
   ASSERT_EQ(r.result(), http::status::ok) << r.body();
   EXPECT_EQ(body_json(r)["params"]["period_ms"], 2);
   wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 5; });
-  for (const char* bad : {R"({"period_ms": 0})", R"({"period_ms": "fast"})", R"({"steps": 3})", "[]", "nonsense"}) {
+  for (const char* bad : {R"({"period_ms": -1})", R"({"period_ms": "fast"})", R"({"steps": 3})", "[]", "nonsense"}) {
     const Response refused = call(http::verb::patch, self, bad);
     EXPECT_EQ(refused.result(), http::status::unprocessable_entity) << bad;
     EXPECT_NE(body_json(refused)["detail"].get<std::string>().find("period_ms"), std::string::npos) << bad;

@@ -279,10 +279,14 @@ TEST_F(StreamTest, AResyncFloodIsThrottled) {
   auto c = connect(id);
   for (int i = 0; i < 40; ++i) c->ws.write(net::buffer(std::string(R"({"type":"resync"})")));
   int hellos = 0, refusals = 0;
-  auto& socket = beast::get_lowest_layer(c->ws).socket();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  while (socket.available() > 0) {
+  // Every answer, up to the one to a last, distinct message. (Not "while the
+  // socket has bytes": the WebSocket stream buffers frames it has read past,
+  // so that stopped early whenever the frames happened to split differently.)
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the queue drains into the socket meanwhile
+  c->ws.write(net::buffer(std::string(R"({"type":"sentinel-7"})")));
+  for (;;) {
     const auto f = c->read();
+    if (f["type"] == "error" && f["detail"].get<std::string>().find("sentinel-7") != std::string::npos) break;
     hellos += f["type"] == "hello";
     refusals += f["type"] == "error";
     if (f["type"] == "dropped") refusals += f["count"].get<int>();  // this viewer's queue holds 8 frames
