@@ -154,6 +154,18 @@ test('a deleted session is not reconnected to; another goodbye (shutdown) is', (
   assert.deepEqual(reasons, ['the server is shutting down', 'the session was deleted']);
 });
 
+test('a session that has ended (its results sent, then a normal close) is not reconnected to', () => {
+  const got = [];
+  new SessionStream(3, {results: r => got.push(r.steps), goodbye: r => got.push(r)});
+  FakeSocket.all[0].open();
+  FakeSocket.all[0].message(JSON.stringify({type: 'results', session: 3, seq: 9, data: {steps: 4}}));
+  FakeSocket.all[0].message(JSON.stringify({type: 'goodbye', session: 3, reason: 'the session has ended'}));
+  FakeSocket.all[0].close();
+  advance(10000);
+  assert.equal(FakeSocket.all.length, 1);  // before: reconnected, got the same results and close, forever
+  assert.deepEqual(got, [4, 'the session has ended']);
+});
+
 test('a socket that goes silent while frames are due is abandoned and replaced', () => {
   const stream = new SessionStream(3, {});
   const ws = FakeSocket.all[0];
