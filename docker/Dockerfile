@@ -50,7 +50,7 @@ ARG CURIO_DEMO=0
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libopencv-features2d406 \
-      libsqlite3-0 curl \
+      libsqlite3-0 libarchive13 curl \
  && rm -rf /var/lib/apt/lists/*
 RUN useradd --system --user-group --uid 10001 --home-dir /var/lib/curio --no-create-home \
       --shell /usr/sbin/nologin curio \

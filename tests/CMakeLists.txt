@@ -40,7 +40,7 @@ function(curio_server_test name)
 endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_routes_test.cc server/session_service_test.cc server/stream_test.cc server/hardening_test.cc
-  server/store_test.cc)
+  server/store_test.cc server/session_api_test.cc)
 
 if(CURIO_FUZZ)
   add_subdirectory(fuzz)
@@ -71,7 +71,7 @@ set_tests_properties(curio_load_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LAB
 # a browser test that silently disappears would be a test that cannot fail.
 find_program(CURIO_NODE node REQUIRED)
 add_test(NAME web_client_logic COMMAND ${CURIO_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/run_state.test.mjs
-  ${CMAKE_CURRENT_SOURCE_DIR}/web/stream.test.mjs)
+  ${CMAKE_CURRENT_SOURCE_DIR}/web/stream.test.mjs ${CMAKE_CURRENT_SOURCE_DIR}/web/format.test.mjs)
 add_test(NAME web_e2e COMMAND ${CURIO_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/e2e.test.mjs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(web_e2e PROPERTIES
@@ -90,3 +90,10 @@ if(CURIO_TEST_IMAGE)
   add_test(NAME docker_image COMMAND ${PROJECT_SOURCE_DIR}/docker/test-image.sh --demo)
   set_tests_properties(docker_image PROPERTIES RUN_SERIAL TRUE TIMEOUT 3600 LABELS "docker;serial")
 endif()
+
+# The API's contract: live responses of curio-server against api/openapi.yaml
+# (Debian's python3-jsonschema and python3-yaml; scripts/install-deps.sh --test).
+add_test(NAME api_contract
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/api/openapi_live_test.py $<TARGET_FILE:curio-server>
+  $<TARGET_FILE:curio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(api_contract PROPERTIES TIMEOUT 300)
