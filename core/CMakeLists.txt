@@ -76,11 +76,16 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   if(CURIO_COMPILER_HAS_AVX512)
     target_sources(curio_core PRIVATE model/gibbs_kernel_avx512.cc features/nearest_centre_avx512.cc)
     # GCC 12's own AVX-512 headers trip -W(maybe-)uninitialized (their _mm512_undefined
-    # helpers), not our code, so those warnings are off for these files.
+    # helpers), not our code, so those warnings are off for these files (clang,
+    # for the sanitizer builds, knows only the second name).
+    set(avx512_quiet "-Wno-uninitialized")
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      list(APPEND avx512_quiet "-Wno-maybe-uninitialized")
+    endif()
     set_source_files_properties(model/gibbs_kernel_avx512.cc PROPERTIES
-      COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-Wno-maybe-uninitialized;-Wno-uninitialized")
+      COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;${avx512_quiet}")
     set_source_files_properties(features/nearest_centre_avx512.cc PROPERTIES
-      COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;-Wno-maybe-uninitialized;-Wno-uninitialized")
+      COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mfma;${avx512_quiet}")
     target_compile_definitions(curio_core PRIVATE CURIO_HAVE_AVX512_KERNEL)
   endif()
 endif()
