@@ -5,7 +5,8 @@ info:
   description: >
     Curio turns map images into terrain models learned by a curious simulated robot.
     This document covers what curio-server serves today: maps, exploration sessions, health,
-    metrics, the planner catalogue, WebSocket streams and session results.
+    metrics, the planner catalogue, WebSocket streams, session results, and experiments (the paper's
+    experiment as a resource: its own section below).
     Every error is application/problem+json with a title and a detail that says how to fix it.
 servers:
   - url: http://127.0.0.1:8080
@@ -210,10 +211,134 @@ paths:
         "202": {description: Accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Session"}}}}
         "404": {$ref: "#/components/responses/Problem"}
         "409": {$ref: "#/components/responses/Problem"}
+  # ---------------------------------------------------------------------------
+  # Experiments (issue 14, parts 1-2): the paper's experiment as a resource.
+  # One job per map x planner x restart, each evaluated at every length, in
+  # budget mode, on the server's workers with `curio sweep`'s engine.
+  # ---------------------------------------------------------------------------
+  /api/experiment-parameters:
+    get:
+      summary: What POST /api/experiments takes - its list fields, its scalar parameters (defaults, ranges, choices) and each planner's own parameters
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/ExperimentParameters"}}}}
+  /api/experiments:
+    get:
+      summary: Every experiment the server holds, oldest first
+      responses:
+        "200":
+          description: OK
+          content: {application/json: {schema: {type: object, required: [experiments], properties: {experiments: {type: array, items: {$ref: "#/components/schemas/Experiment"}}}}}}
+    post:
+      summary: Start an experiment (queued while the running limit is reached)
+      description: >
+        Unknown fields are refused with the closest known name; every refusal names its field
+        ("lengths[2]", "planners[1].planner_params.gamma", "restarts" for a request over the job limit).
+        The runs table it ends with is byte for byte the runs.csv `curio sweep` writes for the same spec
+        (maps named by their names' stems).
+      requestBody:
+        required: true
+        content: {application/json: {schema: {$ref: "#/components/schemas/ExperimentRequest"}}}
+      responses:
+        "201":
+          description: Created (Location names it)
+          headers: {Location: {schema: {type: string}}}
+          content: {application/json: {schema: {$ref: "#/components/schemas/Experiment"}}}
+        "409": {description: "A map's words are not extracted yet, or the server holds --max-experiments experiments (delete one)", content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
+        "422": {description: "The request is invalid: `field` names what", content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
+        "503": {description: "--max-active-experiments are queued or running: retry after Retry-After seconds", headers: {Retry-After: {schema: {type: integer}}}, content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
+  /api/experiments/{id}:
+    parameters: [{$ref: "#/components/parameters/ExperimentId"}]
+    get:
+      summary: One experiment - state, progress, ETA, the actions allowed now, links
+      responses:
+        "200": {description: OK, content: {application/json: {schema: {$ref: "#/components/schemas/Experiment"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
+    delete:
+      summary: Delete an experiment at once (its jobs in flight are cancelled; its files go when they end)
+      responses:
+        "204": {description: Deleted}
+        "404": {$ref: "#/components/responses/Problem"}
+  /api/experiments/{id}/{action}:
+    parameters:
+      - {$ref: "#/components/parameters/ExperimentId"}
+      - {name: action, in: path, required: true, schema: {type: string, enum: [cancel, resume]}}
+    post:
+      summary: Cancel a queued or running experiment, or resume a cancelled or failed one (finished jobs are kept; the rest rerun)
+      responses:
+        "202": {description: Accepted, content: {application/json: {schema: {$ref: "#/components/schemas/Experiment"}}}}
+        "404": {$ref: "#/components/responses/Problem"}
+        "409": {description: "Not allowed in its state (the detail names what is)", content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
+  /api/experiments/{id}/runs:
+    parameters:
+      - {$ref: "#/components/parameters/ExperimentId"}
+      - {name: format, in: query, schema: {type: string, enum: [json, csv], default: json}}
+    get:
+      summary: The runs table of the jobs finished so far (every job once finished), one row per job and length, in canonical (job, length) order
+      responses:
+        "200":
+          description: OK
+          content:
+            application/json: {schema: {$ref: "#/components/schemas/ExperimentRuns"}}
+            text/csv: {schema: {type: string, description: "exactly `curio sweep`'s runs.csv once the experiment has finished"}}
+        "400": {$ref: "#/components/responses/Problem"}
+        "404": {$ref: "#/components/responses/Problem"}
+  /api/experiments/{id}/aggregate:
+    parameters:
+      - {$ref: "#/components/parameters/ExperimentId"}
+      - {name: format, in: query, schema: {type: string, enum: [json, csv], default: json}}
+    get:
+      summary: Mean, standard deviation (n - 1) and count over restarts per map x planner x length, for MI and NMI against the truth and against Z_b
+      responses:
+        "200":
+          description: OK
+          content:
+            application/json: {schema: {$ref: "#/components/schemas/ExperimentAggregate"}}
+            text/csv: {schema: {type: string, description: "map,planner,length, then <metric>_mean,<metric>_sd,<metric>_n per metric"}}
+        "400": {$ref: "#/components/responses/Problem"}
+        "404": {$ref: "#/components/responses/Problem"}
+  /api/experiments/{id}/jobs:
+    parameters: [{$ref: "#/components/parameters/ExperimentId"}]
+    get:
+      summary: Every job (map x planner x restart) and, once done, its run's seed and start cell
+      responses:
+        "200":
+          description: OK
+          content: {application/json: {schema: {type: object, required: [jobs], properties: {jobs: {type: array, items: {$ref: "#/components/schemas/ExperimentJob"}}}}}}
+        "404": {$ref: "#/components/responses/Problem"}
+  /api/experiments/{id}/results/{file}:
+    parameters:
+      - {$ref: "#/components/parameters/ExperimentId"}
+      - {name: file, in: path, required: true, schema: {type: string, enum: [runs.csv, runs.json, aggregate.csv, mi_vs_truth.png, mi_vs_truth.svg, mi_vs_batch.png, mi_vs_batch.svg]}}
+    get:
+      summary: A finished experiment's result file - the runs table, what ran with the paired tests (as `curio sweep`'s runs.json), the aggregate table, the Fig. 4 plots
+      responses:
+        "200":
+          description: The file, as an attachment
+          content:
+            text/csv: {schema: {type: string}}
+            application/json: {schema: {type: object, description: "curio sweep's runs.json: experiment, map_ids, maps, planners, lengths, restarts, seed, jobs, parameters, planner_params, statistics"}}
+            image/png: {schema: {type: string, format: binary}}
+            image/svg+xml: {schema: {type: string}}
+        "404": {description: "No such experiment or file (a plot needs values to draw: mi_vs_truth needs labelled maps)", content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
+        "409": {description: "Not finished yet: GET .../runs has the rows so far", content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
+  /api/experiments/{id}/stream:
+    parameters: [{$ref: "#/components/parameters/ExperimentId"}]
+    get:
+      summary: WebSocket stream of an experiment's progress
+      description: >
+        The session streams' envelope ({"type", "session", "seq", "sent_us", "data"}; "session" carries the
+        experiment's id): a "hello" whose data is an ExperimentFrame, then a "progress" frame per finished
+        job, a "state" frame per state change and a "results" frame when it has finished, each an
+        ExperimentFrame; a "goodbye" when it is deleted or the server stops. {"type":"resync"} asks for a fresh hello.
+      responses:
+        "101": {description: Switching protocols}
+        "404": {$ref: "#/components/responses/Problem"}
+        "503": {$ref: "#/components/responses/Problem"}
 components:
   parameters:
     SessionId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
     MapId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
+    ExperimentId: {name: id, in: path, required: true, schema: {type: integer, minimum: 1}}
   responses:
     Problem:
       description: What was wrong and how to fix it
@@ -321,3 +446,188 @@ components:
         created_at: {type: string, format: date-time}
         words_summary: {type: object}
         links: {type: object}
+    # -------------------------------------------------------------------------
+    # Experiments (issue 14, parts 1-2)
+    # -------------------------------------------------------------------------
+    ExperimentRequest:
+      type: object
+      required: [map_ids, planners, lengths]
+      additionalProperties: false
+      description: >
+        The sweep's choices plus every run parameter a sweep shares (GET /api/experiment-parameters lists
+        them with defaults and ranges: K, alpha, beta, delta, neighbourhood, initialisation, budget, tau,
+        cell_px, labelling_sweeps, batch_sweeps). Per-job parameters (planner, planner_params, steps, start)
+        and wall-clock ones (mode, period_ms) are refused: experiments run in budget mode.
+      properties:
+        map_ids: {type: array, minItems: 1, maxItems: 16, uniqueItems: true, items: {type: integer, minimum: 1}}
+        planners:
+          type: array
+          minItems: 1
+          maxItems: 16
+          items:
+            oneOf:
+              - {type: string, description: "a planner name, or a variant \"name:key=value[:key=value]\" as `curio sweep --planners`"}
+              - type: object
+                required: [planner]
+                additionalProperties: false
+                properties:
+                  planner: {type: string}
+                  planner_params: {type: object, additionalProperties: {type: number}}
+        lengths: {type: array, minItems: 1, maxItems: 32, items: {type: integer, minimum: 1, maximum: 1000000}}
+        restarts: {type: integer, minimum: 1, maximum: 100000, default: 20, description: "jobs = maps x planners x restarts, at most --max-experiment-jobs (422 on restarts beyond)"}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740991, default: 1, description: "the sweep's seed, as `curio sweep --seed`"}
+        K: {type: integer}
+        alpha: {type: number}
+        beta: {type: number}
+        delta: {type: integer}
+        neighbourhood: {type: string, enum: [cross, square]}
+        initialisation: {type: string, enum: [uniform, sequential]}
+        budget: {type: integer}
+        tau: {type: number}
+        cell_px: {type: integer}
+        labelling_sweeps: {type: integer}
+        batch_sweeps: {type: integer}
+    ExperimentParameters:
+      type: object
+      required: [lists, parameters, planner_params]
+      properties:
+        lists: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}, description: "map_ids, planners, lengths (type list)"}
+        parameters: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}
+        planner_params: {type: object, additionalProperties: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}, description: "each planner's own parameters, by planner name"}
+    ParameterSpec:
+      type: object
+      required: [name, type, description]
+      properties:
+        name: {type: string}
+        type: {type: string, enum: [integer, number, choice, flag, cell, object, list]}
+        default: {description: "the default value, if it has one"}
+        min: {type: number}
+        max: {type: number}
+        exclusive_min: {type: boolean}
+        enum: {type: array, items: {type: string}}
+        unit: {type: string}
+        description: {type: string}
+        required: {type: boolean}
+    Experiment:
+      type: object
+      required: [id, state, actions, error, maps, map_ids, planners, lengths, restarts, seed, parameters, progress, eta_s, created_at, started_at, finished_at, results_ready, links]
+      properties:
+        id: {type: integer}
+        state: {type: string, enum: [queued, running, finished, cancelled, failed]}
+        actions: {type: array, items: {type: string, enum: [cancel, resume]}, description: "the actions allowed now"}
+        error: {type: string, description: "why it failed, else empty"}
+        maps:
+          type: array
+          items: {type: object, required: [id, name], properties: {id: {type: integer}, name: {type: string, description: "as the runs table names it: the map's name without its extension"}}}
+        map_ids: {type: array, items: {type: integer}}
+        planners: {type: array, items: {type: string}, description: "as the runs table names them (an object entry becomes name:key=value)"}
+        lengths: {type: array, items: {type: integer}}
+        restarts: {type: integer}
+        seed: {type: integer}
+        parameters: {type: object, additionalProperties: true, description: "every shared run parameter as checked, defaults filled"}
+        progress:
+          type: object
+          required: [jobs_done, jobs_total, fraction]
+          properties: {jobs_done: {type: integer}, jobs_total: {type: integer}, fraction: {type: number, minimum: 0, maximum: 1}}
+        eta_s: {type: number, nullable: true, description: "seconds left at this run's pace so far; null unless running and a job of this run has finished"}
+        created_at: {type: string, format: date-time}
+        started_at: {type: string, format: date-time, nullable: true}
+        finished_at: {type: string, format: date-time, nullable: true, description: "when it finished, failed or was cancelled"}
+        results_ready: {type: boolean, description: "the result files are written (finished)"}
+        links:
+          type: object
+          required: [self, stream, runs, runs_csv, aggregate, jobs, results]
+          properties:
+            self: {type: string}
+            stream: {type: string}
+            runs: {type: string}
+            runs_csv: {type: string}
+            aggregate: {type: string}
+            jobs: {type: string}
+            results: {type: object, additionalProperties: {type: string}, description: "file name -> URL, once results_ready"}
+    ExperimentRuns:
+      type: object
+      required: [columns, rows]
+      properties:
+        columns: {type: array, items: {type: string}, description: "runs.csv's header"}
+        rows:
+          type: array
+          items:
+            type: object
+            description: "one per job and length; an agreement without a reference (no labels) is null"
+            properties:
+              job: {type: integer}
+              map: {type: string}
+              planner: {type: string}
+              length: {type: integer}
+              restart: {type: integer}
+              seed: {type: integer, description: "64-bit: exact in the JSON, rounded by JavaScript beyond 2^53"}
+              start_col: {type: integer}
+              start_row: {type: integer}
+              distinct_cells: {type: integer}
+              mi_truth_words: {type: number, nullable: true}
+              nmi_truth_words: {type: number, nullable: true}
+              mi_truth_cells: {type: number, nullable: true}
+              nmi_truth_cells: {type: number, nullable: true}
+              mi_batch_words: {type: number, nullable: true}
+              nmi_batch_words: {type: number, nullable: true}
+              mi_batch_cells: {type: number, nullable: true}
+              nmi_batch_cells: {type: number, nullable: true}
+              mi_random_words: {type: number, nullable: true}
+              mi_zb_truth_words: {type: number, nullable: true}
+              nmi_zb_truth_words: {type: number, nullable: true}
+              mi_zb_truth_cells: {type: number, nullable: true}
+              nmi_zb_truth_cells: {type: number, nullable: true}
+    Summary:
+      type: object
+      required: [mean, sd, n]
+      properties:
+        mean: {type: number, nullable: true}
+        sd: {type: number, nullable: true, description: "sample standard deviation; null for n < 2"}
+        n: {type: integer}
+    ExperimentAggregate:
+      type: object
+      required: [metrics, rows]
+      properties:
+        metrics: {type: array, items: {type: string}}
+        rows:
+          type: array
+          items: {$ref: "#/components/schemas/AggregateRow"}
+    AggregateRow:
+      type: object
+      required: [map, planner, length, metrics]
+      properties:
+        map: {type: string}
+        planner: {type: string}
+        length: {type: integer}
+        metrics:
+          type: object
+          description: "mi/nmi against the truth and the batch labels, per word and per cell"
+          properties:
+            mi_truth_words: {$ref: "#/components/schemas/Summary"}
+            nmi_truth_words: {$ref: "#/components/schemas/Summary"}
+            mi_truth_cells: {$ref: "#/components/schemas/Summary"}
+            nmi_truth_cells: {$ref: "#/components/schemas/Summary"}
+            mi_batch_words: {$ref: "#/components/schemas/Summary"}
+            nmi_batch_words: {$ref: "#/components/schemas/Summary"}
+            mi_batch_cells: {$ref: "#/components/schemas/Summary"}
+            nmi_batch_cells: {$ref: "#/components/schemas/Summary"}
+    ExperimentJob:
+      type: object
+      required: [index, map_id, map, planner, restart, done]
+      properties:
+        index: {type: integer}
+        map_id: {type: integer}
+        map: {type: string}
+        planner: {type: string}
+        restart: {type: integer}
+        done: {type: boolean}
+        seed: {type: integer, description: "once done; 64-bit"}
+        start: {type: array, items: {type: integer}, minItems: 2, maxItems: 2, description: "[col, row], once done"}
+    ExperimentFrame:
+      type: object
+      required: [experiment, aggregate]
+      properties:
+        experiment: {$ref: "#/components/schemas/Experiment"}
+        aggregate: {type: array, items: {$ref: "#/components/schemas/AggregateRow"}}
+        job: {type: integer, nullable: true, description: "the job that just finished (progress frames)"}

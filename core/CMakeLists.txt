@@ -25,6 +25,8 @@ add_library(curio_core
   eval/paired_comparison.cc
   render/palette.cc
   render/run_pictures.cc
+  render/line_chart.cc
+  render/sweep_plots.cc
   image/image_header.cc
   image/map_image.cc
   image/gimp_pattern.cc
@@ -42,6 +44,9 @@ add_library(curio_core
   report/checkpoints.cc
   report/run_report.cc
   report/run_files.cc
+  report/sweep_table.cc
+  report/sweep_statistics.cc
+  report/sweep_aggregate.cc
   features/nearest_centre_portable.cc
   features/texton_filter_bank.cc
   features/dictionaries.cc

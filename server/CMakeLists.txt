@@ -1,6 +1,6 @@
 # curio-server: the HTTP adapter over the core library (Boost.Beast, SQLite, JSON).
 # The layers, bottom up: log/ errors/ store/ (persistence) → maps/ sessions/
-# (the typed services, no HTTP, no JSON) → wire/ (their JSON) → http/ (Beast)
+# experiments/ (the typed services, no HTTP, no JSON) → wire/ (their JSON) → http/ (Beast)
 # and stream/ (viewers) → api/ (one unit per resource) → app/ (assembly).
 find_package(SQLite3 REQUIRED)
 add_library(curio_server_lib
@@ -9,6 +9,7 @@ add_library(curio_server_lib
   store/data_folder.cc
   store/map_store.cc
   store/session_store.cc
+  store/experiment_store.cc
   maps/upload_checks.cc
   maps/map_catalog.cc
   sessions/session_state.cc
@@ -17,8 +18,14 @@ add_library(curio_server_lib
   sessions/session.cc
   sessions/session_results.cc
   sessions/session_service.cc
+  experiments/experiment_request.cc
+  experiments/experiment_state.cc
+  experiments/experiment_results.cc
+  experiments/experiment_service.cc
+  experiments/experiment_restore.cc
   wire/map_json.cc
   wire/session_json.cc
+  wire/experiment_json.cc
   http/url.cc
   http/upload_body.cc
   http/request_guard.cc
@@ -36,6 +43,8 @@ add_library(curio_server_lib
   api/health_routes.cc
   api/session_stream.cc
   api/stream_endpoint.cc
+  api/experiment_routes.cc
+  api/experiment_stream.cc
   app/server_app.cc)
 target_include_directories(curio_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(curio_server_lib PUBLIC curio_core curio_json SQLite::SQLite3 Threads::Threads)

@@ -109,6 +109,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
   app.add_option("--max-sessions", max_sessions, "sessions held at once")->check(CLI::Range(1, 100000))->capture_default_str();
+  curio::server::ExperimentServiceOptions experiments{.parallel_jobs = 0};
+  app.add_option("--max-experiments", experiments.max_experiments, "experiments held at once, whatever their state")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--max-active-experiments", experiments.max_active, "experiments queued or running at once")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--max-running-experiments", experiments.max_running, "experiments running at once (the rest wait)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--experiment-jobs", experiments.parallel_jobs,
+                 "experiment jobs on the workers at once, over all experiments (0: one per worker)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  app.add_option("--max-experiment-jobs", experiments.limits.max_jobs, "jobs (maps x planners x restarts) per experiment")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
   app.add_option("--max-viewers", max_viewers, "open stream viewers at once")->check(CLI::Range(1, 1000000))->capture_default_str();
   app.add_option("--viewer-queue", queue.max_frames, "frames queued per viewer before the oldest are dropped")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--viewer-queue-kib", queue_kib, "bytes queued per viewer before the oldest frames are dropped")
@@ -161,6 +178,7 @@ int main(int argc, char** argv) {
     options.workers = workers;
     options.maps = limits;
     options.max_sessions = max_sessions;
+    options.experiments = experiments;
     curio::server::ServerApp server_app(options);
     http_limits.spool_dir = server_app.folder().scratch();
     net::io_context io;

@@ -41,6 +41,7 @@ endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_routes_test.cc server/session_service_test.cc server/stream_test.cc server/hardening_test.cc
   server/store_test.cc)
+curio_server_test(experiment_test server/experiment_request_test.cc server/experiment_routes_test.cc)
 
 if(CURIO_FUZZ)
   add_subdirectory(fuzz)
@@ -50,6 +51,11 @@ endif()
 add_test(NAME cli_equals_server
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_equals_server_test.sh $<TARGET_FILE:curio> $<TARGET_FILE:curio-server>
           ${PROJECT_SOURCE_DIR})
+
+# One sweep for both front ends: `curio sweep` and a server experiment write the same runs.csv.
+add_test(NAME cli_sweep_equals_experiment
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_sweep_equals_experiment_test.sh $<TARGET_FILE:curio>
+          $<TARGET_FILE:curio-server> ${PROJECT_SOURCE_DIR})
 
 # Faults against the server's binary (scripts/faults/): kill -9 during an
 # upload, an extraction, stepping and results; a full disk; a read-only folder;
@@ -78,3 +84,11 @@ set_tests_properties(web_e2e PROPERTIES
   ENVIRONMENT "CURIO_BUILD_DIR=${CMAKE_BINARY_DIR};CURIO_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
   # It runs a server and a browser and reads the clock: alone, so other tests cannot starve it.
   RUN_SERIAL TRUE TIMEOUT 900)
+
+# Experiments in the browser: started from the form, watched until finished (tests/web/experiments_e2e.test.mjs).
+add_test(NAME web_e2e_experiments
+  COMMAND ${CURIO_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/experiments_e2e.test.mjs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(web_e2e_experiments PROPERTIES
+  ENVIRONMENT "CURIO_BUILD_DIR=${CMAKE_BINARY_DIR};CURIO_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts"
+  RUN_SERIAL TRUE TIMEOUT 600)

@@ -17,6 +17,19 @@ void SweepSpec::validate() const {
   if (restarts < 1 || restarts > 100000) throw std::invalid_argument("restarts must be in [1, 100000]");
 }
 
+SweepSpec sweep_spec(std::vector<std::string> planners, std::vector<int> lengths, int restarts, std::uint64_t seed,
+                     const RunSettings& settings) {
+  SweepSpec spec;
+  spec.planners = std::move(planners);
+  spec.lengths = std::move(lengths);
+  spec.restarts = restarts;
+  spec.seed = seed;
+  spec.base = settings.exploration;
+  spec.labelling = settings.labelling;
+  spec.validate();
+  return spec;
+}
+
 std::vector<SweepJob> sweep_jobs(const SweepSpec& spec, std::size_t num_maps) {
   std::vector<SweepJob> jobs;
   for (std::size_t m = 0; m < num_maps; ++m)
@@ -40,7 +53,8 @@ std::uint64_t restart_seed(std::uint64_t sweep_seed, std::size_t map, int restar
   return rng();
 }
 
-std::vector<SweepResult> run_sweep_job(const SweepSpec& spec, const SweepMap& map, const SweepJob& job) {
+std::vector<SweepResult> run_sweep_job(const SweepSpec& spec, const SweepMap& map, const SweepJob& job,
+                                       const std::atomic<bool>* cancel) {
   std::vector<int> lengths = spec.lengths;
   std::sort(lengths.begin(), lengths.end());
   lengths.erase(std::unique(lengths.begin(), lengths.end()), lengths.end());
@@ -54,7 +68,10 @@ std::vector<SweepResult> run_sweep_job(const SweepSpec& spec, const SweepMap& ma
   Exploration run(map.words, p);
   std::vector<SweepResult> out;
   for (int length : lengths) {
-    while (static_cast<int>(run.records().size()) < length) run.step();
+    while (static_cast<int>(run.records().size()) < length) {
+      if (cancel && cancel->load()) return {};
+      run.step();
+    }
     const RunEvaluation eval =
         evaluate_run(run.model().topic_word_model(), *map.words, spec.labelling, p.seed,
                      map.truth ? &*map.truth : nullptr, map.batch ? &*map.batch : nullptr);

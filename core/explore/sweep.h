@@ -6,6 +6,7 @@
 // (shards) merges back into the unsplit result.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 
 #include "core/explore/exploration.h"
 #include "core/explore/run_evaluation.h"
+#include "core/explore/run_parameters.h"
 
 namespace curio {
 
@@ -36,6 +38,12 @@ struct SweepSpec {
 
   void validate() const;  // throws std::invalid_argument
 };
+
+// The spec every front end builds: the shared run settings (those resolved for
+// the first map's grid) with the sweep's own choices; validated (throws
+// std::invalid_argument).
+SweepSpec sweep_spec(std::vector<std::string> planners, std::vector<int> lengths, int restarts, std::uint64_t seed,
+                     const RunSettings& settings);
 
 struct SweepJob {
   std::size_t index = 0;
@@ -64,7 +72,10 @@ std::vector<SweepJob> shard_of(const std::vector<SweepJob>& jobs, std::size_t sh
 // "20 random start locations" are.
 std::uint64_t restart_seed(std::uint64_t sweep_seed, std::size_t map, int restart);
 
-std::vector<SweepResult> run_sweep_job(const SweepSpec& spec, const SweepMap& map, const SweepJob& job);
+// One job's results at every length. With `cancel`, checked between steps, a
+// cancelled job returns nothing.
+std::vector<SweepResult> run_sweep_job(const SweepSpec& spec, const SweepMap& map, const SweepJob& job,
+                                       const std::atomic<bool>* cancel = nullptr);
 
 // Runs jobs on `threads` threads; results sorted by (job, length).
 // progress(done, total) is called from worker threads under a lock.

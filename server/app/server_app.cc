@@ -2,6 +2,7 @@
 
 #include "core/features/dictionaries.h"
 #include "server/api/catalogue_routes.h"
+#include "server/api/experiment_routes.h"
 #include "server/api/map_routes.h"
 #include "server/api/session_routes.h"
 #include "server/api/stream_endpoint.h"
@@ -32,6 +33,14 @@ ServerApp::ServerApp(ServerOptions options)
   add_catalogue_routes(router_, options_.openapi);
   add_map_routes(router_, *maps_, workers_);
   add_session_routes(router_, *sessions_);
+  experiment_store_ = std::make_unique<ExperimentStore>(*db_, folder_);
+  ExperimentServiceOptions experiments = options_.experiments;
+  if (experiments.parallel_jobs == 0) experiments.parallel_jobs = std::max(1u, options_.workers);
+  experiments.results_dir = folder_.experiments();
+  experiments.batch_cache = folder_.cache();
+  experiments_ = std::make_unique<ExperimentService>(workers_, *maps_, experiments, experiment_store_.get());
+  experiments_->set_events(&experiment_stream_);
+  add_experiment_routes(router_, *experiments_);
   if (temporaries_removed_ > 0)
     log_info("store", "removed " + std::to_string(temporaries_removed_) + " temporary files left by an earlier run");
 }
@@ -41,19 +50,27 @@ ServerApp::~ServerApp() { shutdown(); }
 void ServerApp::start() {
   maps_->resume_pending();
   sessions_->restore();
+  experiments_->restore();
 }
 
 void ServerApp::shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
   sessions_->shutdown();
+  experiments_->shutdown();
   hub_.close_all("the server is shutting down");
+  experiment_hub_.close_all("the server is shutting down");
   maps_->wait_idle();
   workers_.join();
 }
 
 UpgradeHandler ServerApp::stream_endpoint(QueueLimits queue, std::size_t max_viewers) {
-  return make_stream_endpoint(*sessions_, hub_, queue, max_viewers);
+  const auto open = [this] { return hub_.viewers() + experiment_hub_.viewers(); };
+  UpgradeHandler sessions = make_stream_endpoint(*sessions_, hub_, queue, max_viewers);
+  UpgradeHandler experiments = make_experiment_stream_endpoint(*experiments_, experiment_hub_, open, queue, max_viewers);
+  return [sessions, experiments](boost::beast::tcp_stream& stream, Request& req) {
+    return is_experiment_stream_target(req.target()) ? experiments(stream, req) : sessions(stream, req);
+  };
 }
 
 }  // namespace curio::server

@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <memory>
 
+#include "server/api/experiment_stream.h"
 #include "server/api/health_routes.h"
 #include "server/api/session_stream.h"
 #include "server/http/http_server.h"
 #include "server/maps/map_catalog.h"
 #include "server/sessions/session_service.h"
+#include "server/store/experiment_store.h"
 #include "server/store/data_folder.h"
 #include "server/stream/frame_queue.h"
 
@@ -26,6 +28,8 @@ struct ServerOptions {
   MapLimits maps;
   std::size_t max_sessions = 64;
   bool results = true;  // compute sessions' results (summary.json, pictures, ...)
+  // Experiments: limits and how many jobs run at once (0: one per worker).
+  ExperimentServiceOptions experiments{.parallel_jobs = 0};
 };
 
 class ServerApp {
@@ -46,6 +50,7 @@ class ServerApp {
   Router& router() { return router_; }
   MapCatalog& maps() { return *maps_; }
   SessionService& sessions() { return *sessions_; }
+  ExperimentService& experiments() { return *experiments_; }
   StreamHub& hub() { return hub_; }
   HttpCounters& http_counters() { return http_; }
   // Every session event goes here (the streams are its first watcher); add more before sessions run.
@@ -69,6 +74,11 @@ class ServerApp {
   SessionStream stream_{hub_};
   SessionEventsFanout events_;
   std::unique_ptr<SessionService> sessions_;
+  // Experiments: their own store, stream hub (ids of their own) and service.
+  std::unique_ptr<ExperimentStore> experiment_store_;
+  StreamHub experiment_hub_;
+  ExperimentStream experiment_stream_{experiment_hub_};
+  std::unique_ptr<ExperimentService> experiments_;
   HttpCounters http_;
   Router router_;
   bool shut_down_ = false;

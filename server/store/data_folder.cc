@@ -9,7 +9,8 @@ namespace curio::server {
 namespace fs = std::filesystem;
 
 std::size_t prepare_data_folder(const DataFolder& folder) {
-  for (const fs::path& dir : {folder.root, folder.maps(), folder.sessions(), folder.cache(), folder.scratch()}) {
+  for (const fs::path& dir :
+       {folder.root, folder.maps(), folder.sessions(), folder.cache(), folder.experiments(), folder.scratch()}) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
@@ -24,7 +25,7 @@ std::size_t prepare_data_folder(const DataFolder& folder) {
   };
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder.scratch(), ec)) remove(entry.path());
-  for (const fs::path& dir : {folder.maps(), folder.sessions(), folder.cache()}) {
+  for (const fs::path& dir : {folder.maps(), folder.sessions(), folder.cache(), folder.experiments()}) {
     for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
          it.increment(ec)) {
       std::error_code type_ec;

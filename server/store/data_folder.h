@@ -1,7 +1,7 @@
 // Where a server keeps its data, in one place: the SQLite store, each map's
-// files, each session's results, the batch-labelling cache, and a scratch
-// folder for uploads in flight. Everything temporary lives in the scratch
-// folder or ends in ".tmp", and is removed when a server starts.
+// files, each session's and experiment's results, the batch-labelling cache,
+// and a scratch folder for uploads in flight. Everything temporary lives in the
+// scratch folder or ends in ".tmp", and is removed when a server starts.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +13,7 @@ struct DataFolder {
   std::filesystem::path maps() const { return root / "maps"; }
   std::filesystem::path sessions() const { return root / "sessions"; }
   std::filesystem::path cache() const { return root / "cache"; }
+  std::filesystem::path experiments() const { return root / "experiments"; }
   std::filesystem::path scratch() const { return root / "tmp"; }
 };
 

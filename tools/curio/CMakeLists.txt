@@ -16,11 +16,7 @@ add_executable(curio
   explore_options.cc
   parameter_flags.cc
   sweep_command.cc
-  sweep_table.cc
-  sweep_statistics.cc
-  sweep_plots.cc
-  probe_command.cc
-  line_chart.cc)
+  probe_command.cc)
 target_link_libraries(curio PRIVATE curio_core curio_json ${OpenCV_LIBS})
 target_include_directories(curio PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(curio PRIVATE ${CURIO_WARNINGS})

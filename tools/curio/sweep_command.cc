@@ -18,9 +18,10 @@
 #include "tools/curio/explore_options.h"
 #include "tools/curio/map_words.h"
 #include "tools/curio/progress_bar.h"
-#include "tools/curio/sweep_plots.h"
-#include "tools/curio/sweep_statistics.h"
-#include "tools/curio/sweep_table.h"
+#include "core/render/sweep_plots.h"
+#include "core/report/sweep_statistics.h"
+#include "core/report/sweep_table.h"
+#include "json/sweep_statistics_json.h"
 
 namespace curio::cli {
 namespace {
@@ -72,6 +73,10 @@ std::vector<std::string> with_shared_params(std::vector<std::string> planners, c
   return planners;
 }
 
+void write_sweep_plots(const std::string& dir, const std::vector<MetricStatistics>& statistics) {
+  for (const PlotFile& f : sweep_plots(statistics)) write_file_atomically(dir + "/" + f.name, f.bytes);
+}
+
 // A map's name in the tables: its file's stem, or its folder's name when
 // several maps share a stem (a set of folders each holding a map.png).
 std::string map_name(const std::vector<std::string>& paths, std::size_t m) {
@@ -90,12 +95,8 @@ void run(const SweepCommand& o) {
                                 std::to_string(o.labels.size()) + " label images");
   const auto t0 = std::chrono::steady_clock::now();
   const params::Values values = o.explore.flags->resolve();
-  SweepSpec spec;
-  spec.lengths = o.lengths;
-  spec.restarts = o.restarts;
-  spec.seed = o.seed;
-  spec.planners = with_shared_params(o.planners, o.explore.sweep_planner_params);
-  spec.validate();
+  const std::vector<std::string> planners = with_shared_params(o.planners, o.explore.sweep_planner_params);
+  SweepSpec spec = sweep_spec(planners, o.lengths, o.restarts, o.seed, RunSettings{});  // fails before maps load
 
   std::vector<SweepMap> maps;
   RunSettings settings;
@@ -109,8 +110,7 @@ void run(const SweepCommand& o) {
       map.truth = load_ground_truth(o.labels[m], *map.words, o.ignore);
     if (m == 0) {
       settings = run_settings(values, map.words->grid());
-      spec.base = settings.exploration;
-      spec.labelling = settings.labelling;
+      spec = sweep_spec(planners, o.lengths, o.restarts, o.seed, settings);
     }
     if (o.explore.batch)
       map.batch = batch_reference_labels(map.words, spec.base.model, settings.batch, o.seed, o.explore.batch_cache);
@@ -151,7 +151,7 @@ void run(const SweepCommand& o) {
                          {"seed", o.seed}, {"shard", o.shard}, {"jobs", jobs.size()}, {"threads", o.threads},
                          {"kernel", simd::active_kernel_name()}, {"seconds", seconds}, {"parameters", shared},
                          {"planner_params", planner_params}};
-  if (o.shard.empty()) info["statistics"] = statistics_json(statistics);
+  if (o.shard.empty()) info["statistics"] = json::statistics_json(statistics);
   write_file_atomically(o.out + "/" + table_name.substr(0, table_name.size() - 4) + ".json", json::json_text(info, 2) + "\n");
   std::printf("%zu runs (%zu rows) in %.1fs; wrote %s/%s%s\n", jobs.size(), results.size(), seconds, o.out.c_str(),
               table_name.c_str(), o.shard.empty() ? " and mi_vs_{truth,batch}.{png,svg}" : "");
@@ -189,7 +189,7 @@ void register_sweep_command(CLI::App& app) {
     write_csv(*out + "/runs.csv", merged);
     const auto statistics = sweep_statistics(merged, reported_metrics());
     write_sweep_plots(*out, statistics);
-    nlohmann::json info = {{"merged_from", *inputs}, {"statistics", statistics_json(statistics)}};
+    nlohmann::json info = {{"merged_from", *inputs}, {"statistics", json::statistics_json(statistics)}};
     // The shards ran with one set of parameters: keep the first shard's record of them.
     const std::string first_info = inputs->front().substr(0, inputs->front().size() - 4) + ".json";
     if (std::filesystem::exists(first_info)) {

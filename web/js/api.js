@@ -91,3 +91,11 @@ export const cell = (id, col, row) => api(`/api/sessions/${id}/cells/${col}/${ro
 export const comparison = mapId => api(`/api/maps/${mapId}/comparison`);
 export const summary = id => api(`/api/sessions/${id}/results/summary.json`);
 export const resultUrl = (id, file) => `/api/sessions/${id}/results/${file}`;
+// Experiments: the paper's experiment as a server resource.
+export const experimentParameters = () => api('/api/experiment-parameters');
+export const experiments = () => api('/api/experiments');
+export const experiment = id => api(`/api/experiments/${id}`);
+export const createExperiment = spec => api('/api/experiments', {method: 'POST', json: spec});
+export const experimentAction = (id, action) => api(`/api/experiments/${id}/${action}`, {method: 'POST'});
+export const deleteExperiment = id => api(`/api/experiments/${id}`, {method: 'DELETE'});
+export const experimentJobs = id => api(`/api/experiments/${id}/jobs`);

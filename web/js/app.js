@@ -8,6 +8,8 @@ import {mountMap} from './views/map_view.js';
 import {mountSessions} from './views/sessions_view.js';
 import {mountSession} from './views/session_view.js';
 import {mountCompare} from './views/compare_view.js';
+import {mountExperiments} from './views/experiments_view.js';
+import {mountExperiment} from './views/experiment_view.js';
 
 const routes = [
   [/^#?\/?$/, mountMaps],
@@ -15,6 +17,8 @@ const routes = [
   [/^#\/sessions$/, mountSessions],
   [/^#\/sessions\/(\d+)$/, mountSession],
   [/^#\/compare\/(\d+)(?:\?ids=([\d,]*))?$/, mountCompare],
+  [/^#\/experiments$/, mountExperiments],
+  [/^#\/experiments\/(\d+)$/, mountExperiment],
 ];
 
 let cleanup = null;

@@ -12,7 +12,7 @@ const BASIC = ['steps', 'period_ms', 'K', 'seed'];
 // or leaves to their defaults (start: drawn from the seed; autostart: yes).
 const NOT_FIELDS = new Set(['map_id', 'autostart', 'planner', 'planner_params', 'start']);
 
-function numberField(spec, prefix) {
+export function numberField(spec, prefix) {
   const id = `${prefix}-${spec.name}`;
   const integer = spec.type === 'integer';
   const input = h('input', {
@@ -44,7 +44,7 @@ function numberField(spec, prefix) {
   };
 }
 
-function choiceField(spec, prefix) {
+export function choiceField(spec, prefix) {
   const id = `${prefix}-${spec.name}`;
   const select = h('select', {id, name: spec.name}, spec.enum.map(v => h('option', {value: v, selected: v === spec.default}, v)));
   const error = h('span', {class: 'field-error', id: `${id}-error`});

@@ -1,16 +1,16 @@
-#include "tools/curio/line_chart.h"
+#include "core/render/line_chart.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "core/render/palette.h"
 
-namespace curio::cli {
+namespace curio {
 namespace {
 
 constexpr int kWidth = 580, kHeight = 400, kLeft = 64, kRight = 190, kTop = 52, kBottom = 56;
@@ -61,9 +61,8 @@ std::vector<double> x_ticks(const Frame& f, const LineChart& c) {
 
 }  // namespace
 
-void write_svg(const std::string& path, const std::vector<LineChart>& charts) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+std::string chart_svg(const std::vector<LineChart>& charts) {
+  std::ostringstream out;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth * charts.size() << "\" height=\"" << kHeight
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (std::size_t ci = 0; ci < charts.size(); ++ci) {
@@ -129,9 +128,10 @@ void write_svg(const std::string& path, const std::vector<LineChart>& charts) {
     out << "</g>\n";
   }
   out << "</svg>\n";
+  return out.str();
 }
 
-void write_png(const std::string& path, const std::vector<LineChart>& charts) {
+std::string chart_png(const std::vector<LineChart>& charts) {
   cv::Mat img(kHeight, kWidth * static_cast<int>(charts.size()), CV_8UC3, cv::Scalar(255, 255, 255));
   const auto text = [&](const std::string& s, cv::Point at, double scale = 0.42) {
     cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
@@ -196,7 +196,9 @@ void write_png(const std::string& path, const std::vector<LineChart>& charts) {
       if (cut != std::string::npos) text(c.note.substr(cut + 2), {ox + kWidth - kRight + 10, legend_end + 44}, 0.34);
     }
   }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write '" + path + "'");
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", img, png)) throw std::runtime_error("cannot encode a chart as PNG");
+  return {png.begin(), png.end()};
 }
 
-}  // namespace curio::cli
+}  // namespace curio

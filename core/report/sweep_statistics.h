@@ -5,15 +5,14 @@
 // what runs.json reports and the plots mark.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/eval/paired_comparison.h"
-#include "tools/curio/sweep_table.h"
+#include "core/report/sweep_table.h"
 
-namespace curio::cli {
+namespace curio {
 
 inline constexpr double kSignificance = 0.05;
 
@@ -42,6 +41,4 @@ std::vector<MetricStatistics> sweep_statistics(const CsvTable& table, const std:
 // The metrics runs.json and the plots report on.
 const std::vector<std::string>& reported_metrics();
 
-nlohmann::json statistics_json(const std::vector<MetricStatistics>& statistics);
-
-}  // namespace curio::cli
+}  // namespace curio

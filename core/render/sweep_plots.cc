@@ -1,13 +1,14 @@
-#include "tools/curio/sweep_plots.h"
+#include "core/render/sweep_plots.h"
 
 #include <cmath>
 #include <tuple>
 
-#include "tools/curio/line_chart.h"
+#include "core/render/line_chart.h"
 
-namespace curio::cli {
+namespace curio {
 
-void write_sweep_plots(const std::string& dir, const std::vector<MetricStatistics>& statistics) {
+std::vector<PlotFile> sweep_plots(const std::vector<MetricStatistics>& statistics) {
+  std::vector<PlotFile> files;
   for (const auto& [file, metric, label] :
        {std::tuple{"mi_vs_truth", "mi_truth_words", "MI with ground truth (bits)"},
         std::tuple{"mi_vs_batch", "mi_batch_words", "MI with batch labels (bits)"}}) {
@@ -40,9 +41,10 @@ void write_sweep_plots(const std::string& dir, const std::vector<MetricStatistic
       charts.push_back(std::move(chart));
     }
     if (charts.empty()) continue;
-    write_svg(dir + "/" + file + ".svg", charts);
-    write_png(dir + "/" + file + ".png", charts);
+    files.push_back({std::string(file) + ".png", chart_png(charts)});
+    files.push_back({std::string(file) + ".svg", chart_svg(charts)});
   }
+  return files;
 }
 
-}  // namespace curio::cli
+}  // namespace curio

@@ -1,16 +1,17 @@
-#include "tools/curio/sweep_table.h"
+#include "core/report/sweep_table.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 
-namespace curio::cli {
+namespace curio {
 namespace {
 
 const std::vector<std::string> kHeader = {
@@ -65,18 +66,24 @@ CsvTable sweep_table(const std::vector<SweepResult>& results) {
   return t;
 }
 
+std::string csv_text(const CsvTable& table) {
+  std::string out;
+  for (const auto& row : table) {
+    for (std::size_t i = 0; i < row.size(); ++i) (out += i ? "," : "") += row[i];
+    out += '\n';
+  }
+  return out;
+}
+
 void write_csv(const std::string& path, const CsvTable& table) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  for (const auto& row : table) {
-    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-    out << '\n';
-  }
+  out << csv_text(table);
+  if (!out.flush()) throw std::runtime_error("cannot write '" + path + "'");
 }
 
-CsvTable read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open sweep table '" + path + "'");
+CsvTable parse_csv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
   CsvTable t;
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
@@ -86,12 +93,18 @@ CsvTable read_csv(const std::string& path) {
     while (std::getline(ss, cell, ',')) row.push_back(cell);
     if (!line.empty() && line.back() == ',') row.push_back("");
     if (!t.empty() && row.size() != t.front().size())
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected " + std::to_string(t.front().size()) +
+      throw std::runtime_error(source + ":" + std::to_string(n) + ": expected " + std::to_string(t.front().size()) +
                                " columns, found " + std::to_string(row.size()));
     t.push_back(std::move(row));
   }
-  if (t.empty() || t.front() != kHeader) throw std::runtime_error("'" + path + "' is not a curio sweep table");
+  if (t.empty() || t.front() != kHeader) throw std::runtime_error("'" + source + "' is not a curio sweep table");
   return t;
+}
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open sweep table '" + path + "'");
+  return parse_csv({std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, path);
 }
 
 CsvTable merge_tables(const std::vector<CsvTable>& shards) {
@@ -111,4 +124,4 @@ CsvTable merge_tables(const std::vector<CsvTable>& shards) {
   return out;
 }
 
-}  // namespace curio::cli
+}  // namespace curio

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace curio::cli {
+namespace curio {
 
 struct ChartSeries {
   std::string name;
@@ -27,8 +27,8 @@ struct LineChart {
   std::string note;  // one line under the legend saying how to read the markers
 };
 
-// Several charts side by side (e.g. one per map) in one file.
-void write_svg(const std::string& path, const std::vector<LineChart>& charts);
-void write_png(const std::string& path, const std::vector<LineChart>& charts);
+// Several charts side by side (e.g. one per map) in one picture: the bytes of an SVG or a PNG file.
+std::string chart_svg(const std::vector<LineChart>& charts);
+std::string chart_png(const std::vector<LineChart>& charts);
 
-}  // namespace curio::cli
+}  // namespace curio

@@ -1,0 +1,73 @@
+#include "server/api/experiment_stream.h"
+
+#include "json/json_text.h"
+#include "server/errors/service_error.h"
+#include "server/http/url.h"
+#include "server/stream/websocket_viewer.h"
+#include "server/wire/experiment_json.h"
+
+namespace curio::server {
+
+namespace {
+
+constexpr std::string_view kPrefix = "/api/experiments/", kSuffix = "/stream";
+
+nlohmann::json frame_data(const ExperimentInfo& info, const std::vector<AggregateRow>& aggregate) {
+  return {{"experiment", experiment_json(info)}, {"aggregate", aggregate_json(aggregate)}};
+}
+
+}  // namespace
+
+void ExperimentStream::progress(const ExperimentInfo& info, const std::vector<AggregateRow>& aggregate,
+                                std::optional<std::size_t> job) {
+  nlohmann::json data = frame_data(info, aggregate);
+  data["job"] = job ? nlohmann::json(*job) : nlohmann::json(nullptr);
+  const std::string type = job ? "progress" : info.state == ExperimentState::kFinished ? "results" : "state";
+  hub_.publish(info.id, type, json::json_text(data));
+}
+
+void ExperimentStream::gone(std::int64_t experiment, const std::string& reason) { hub_.close_session(experiment, reason); }
+
+bool is_experiment_stream_target(std::string_view target) {
+  return split_target(target).path.starts_with(kPrefix);
+}
+
+UpgradeHandler make_experiment_stream_endpoint(ExperimentService& experiments, StreamHub& hub,
+                                               std::function<std::size_t()> open_viewers, QueueLimits queue,
+                                               std::size_t max_viewers) {
+  return [&experiments, &hub, open_viewers, queue, max_viewers](boost::beast::tcp_stream& stream,
+                                                                Request& req) -> std::optional<Response> {
+    const std::string path = split_target(req.target()).path;
+    const bool shaped = path.size() > kPrefix.size() + kSuffix.size() && path.starts_with(kPrefix) && path.ends_with(kSuffix);
+    const std::string id_text = shaped ? path.substr(kPrefix.size(), path.size() - kPrefix.size() - kSuffix.size()) : "";
+    if (id_text.empty() || id_text.size() > 18 || id_text.find_first_not_of("0123456789") != std::string::npos)
+      return problem_response(http::status::not_found, "No stream here",
+                              "an experiment's stream is served at /api/experiments/{id}/stream, {id} an experiment id",
+                              req.version());
+    const std::int64_t id = std::stoll(id_text);
+    if (!experiments.exists(id))
+      return problem_response(http::status::not_found, "Unknown experiment",
+                              "no experiment with id " + id_text + ": GET /api/experiments lists them", req.version());
+    if (open_viewers() >= max_viewers) {
+      Response r = problem_response(http::status::service_unavailable, "Too many viewers",
+                                    std::to_string(max_viewers) + " streams are open, the server's limit: retry later",
+                                    req.version());
+      r.set(http::field::retry_after, "10");
+      return r;
+    }
+    auto viewer = std::make_shared<WebsocketViewer>(
+        std::move(stream), hub, id,
+        [&experiments, id] {
+          try {
+            return json::json_text(frame_data(experiments.info(id), experiments.aggregate(id)));
+          } catch (const ServiceError&) {
+            return std::string();  // deleted meanwhile: the viewer says goodbye
+          }
+        },
+        WebsocketViewer::Snapshot{}, queue);
+    viewer->start(std::move(req));
+    return std::nullopt;
+  };
+}
+
+}  // namespace curio::server
