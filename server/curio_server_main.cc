@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
   app.add_option("--max-sessions", max_sessions, "sessions held at once")->check(CLI::Range(1, 100000))->capture_default_str();
-  curio::server::ExperimentServiceOptions experiments{.parallel_jobs = 0};
+  curio::server::ExperimentServiceOptions experiments;
   app.add_option("--max-experiments", experiments.max_experiments, "experiments held at once, whatever their state")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

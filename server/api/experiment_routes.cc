@@ -86,8 +86,8 @@ void add_experiment_routes(Router& router, ExperimentService& experiments) {
       http::verb::get, "/api/experiments/{id}/runs",
       [&experiments](const Request&, const RouteMatch& m) {
         const std::int64_t id = experiment_id(m);
+        const CsvTable table = experiments.runs(id);  // an unknown experiment is a 404 before the query is judged
         const bool csv = wants_csv(m);
-        const CsvTable table = experiments.runs(id);
         if (csv) return csv_response(csv_text(table), "experiment-" + std::to_string(id) + "-runs.csv");
         return json_response(http::status::ok, runs_json(table));
       },
@@ -96,8 +96,8 @@ void add_experiment_routes(Router& router, ExperimentService& experiments) {
       http::verb::get, "/api/experiments/{id}/aggregate",
       [&experiments](const Request&, const RouteMatch& m) {
         const std::int64_t id = experiment_id(m);
-        const bool csv = wants_csv(m);
         const auto rows = experiments.aggregate(id);
+        const bool csv = wants_csv(m);
         if (csv) return csv_response(aggregate_csv(rows), "experiment-" + std::to_string(id) + "-aggregate.csv");
         return json_response(http::status::ok, {{"metrics", aggregated_metrics()}, {"rows", aggregate_json(rows)}});
       },

@@ -28,8 +28,8 @@ struct ServerOptions {
   MapLimits maps;
   std::size_t max_sessions = 64;
   bool results = true;  // compute sessions' results (summary.json, pictures, ...)
-  // Experiments: limits and how many jobs run at once (0: one per worker).
-  ExperimentServiceOptions experiments{.parallel_jobs = 0};
+  // Experiments: limits and how many jobs run at once (parallel_jobs 0: one per worker).
+  ExperimentServiceOptions experiments;
 };
 
 class ServerApp {

@@ -20,7 +20,7 @@ std::vector<std::string> runs_table_map_names(MapSource& maps, const std::vector
   }
   for (std::size_t m = 0; m < names.size(); ++m)
     for (std::size_t k = 0; k < m; ++k)
-      if (names[k] == names[m]) names[m] += "-" + std::to_string(map_ids[m]);
+      if (names[k] == names[m]) names[m].append("-").append(std::to_string(map_ids[m]));  // not "-" + ...: GCC 12 -Wrestrict
   return names;
 }
 

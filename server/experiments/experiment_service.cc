@@ -28,7 +28,9 @@ const std::vector<std::string>& ExperimentService::result_files() { return exper
 
 ExperimentService::ExperimentService(boost::asio::thread_pool& workers, MapSource& maps,
                                      ExperimentServiceOptions options, ExperimentStore* store)
-    : workers_(workers), maps_(maps), options_(std::move(options)), store_(store) {}
+    : workers_(workers), maps_(maps), options_(std::move(options)), store_(store) {
+  options_.parallel_jobs = std::max<std::size_t>(1, options_.parallel_jobs);
+}
 
 ExperimentService::~ExperimentService() { shutdown(); }
 

@@ -27,7 +27,7 @@ struct ExperimentServiceOptions {
   std::size_t max_experiments = 64;  // held, whatever their state (409 beyond: delete one)
   std::size_t max_active = 8;        // queued or running (503 + Retry-After beyond)
   std::size_t max_running = 1;       // running at once; the others wait, queued
-  std::size_t parallel_jobs = 2;     // jobs on the workers at once, over all experiments
+  std::size_t parallel_jobs = 0;     // jobs on the workers at once, over all experiments (0: 1; ServerApp: one per worker)
   ExperimentLimits limits;           // per request
   std::filesystem::path results_dir;  // experiments/<id>/ go here
   std::filesystem::path batch_cache;  // Z_b per map and parameters (shared with sessions)
