@@ -623,6 +623,7 @@ components:
         restart: {type: integer}
         done: {type: boolean}
         seed: {type: integer, description: "once done; 64-bit"}
+        seed_text: {type: string, description: "the seed in decimal, exact for clients whose numbers are doubles"}
         start: {type: array, items: {type: integer}, minItems: 2, maxItems: 2, description: "[col, row], once done"}
     ExperimentFrame:
       type: object

@@ -11,8 +11,11 @@
 # and run every job; the sweep's time is its own `seconds` (runs.json), which also
 # counts extracting the map's words; the experiment's is from its POST until
 # GET /api/experiments/{id} says finished (the server extracted the words at upload,
-# so that is not counted), polled every 0.1 s. Each repeat runs the sweep first,
-# then the experiment. Prints both times and their ratio per repeat, and the median ratio.
+# so that is not counted), polled every 0.2 s with curl and grep. Each repeat runs the sweep first,
+# then the experiment, or the other way round (alternating). Prints both times, their CPU
+# seconds (the sweep's command; the server process's while it ran) and their ratios per
+# repeat, and the median ratios. On a shared machine the CPU ratio says whether the server
+# does more work; the wall-clock ratio is the target's.
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
 build="$src/build" restarts=10 lengths=20,40,80,160,320 budget="" threads=2 size=1024 repeat=1
@@ -55,31 +58,46 @@ budget_flag=() budget_json=""
 [ -n "$budget" ] && budget_flag=(--budget "$budget") && budget_json=",\"budget\":$budget"
 json_list() { python3 -c 'import json,sys; print(json.dumps(sys.argv[1].split(",")))' "$1"; }
 body="{\"map_ids\":[1],\"planners\":$(json_list "$planners"),\"lengths\":[$lengths],\"restarts\":$restarts,\"seed\":1$budget_json}"
-ratios=()
-for r in $(seq "$repeat"); do
-  CURIO_CACHE_DIR="$out/cache-$r" "$curio" sweep --map "$out/m/mosaic.png" --labels "$out/m/labels.png" \
+tick=$(getconf CLK_TCK)
+server_cpu() { awk -v t="$tick" '{print ($14 + $15) / t}' "/proc/$pid/stat"; }
+run_sweep() {  # sets sweep_s (its own `seconds`) and sweep_cpu (user + sys of the command)
+  local r="$1"
+  sweep_cpu=$( (CURIO_CACHE_DIR="$out/cache-$r" "$curio" sweep --map "$out/m/mosaic.png" --labels "$out/m/labels.png" \
     --planners "$planners" --lengths "$lengths" --restarts "$restarts" --seed 1 "${budget_flag[@]}" \
-    --threads "$threads" --out "$out/sweep-$r" >/dev/null 2>&1
+    --threads "$threads" --out "$out/sweep-$r" >/dev/null 2>&1; times) | tail -1 |
+    sed 's/[ms]/ /g' | awk '{print $1 * 60 + $2 + $3 * 60 + $4}')
   sweep_s=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seconds"])' "$out/sweep-$r/runs.json")
-  # A fresh Z_b for the server too: its cache is keyed by the words and parameters, so move the last one away.
-  rm -rf "$out/data/cache"/* 2>/dev/null || true
+}
+run_experiment() {  # sets exp_s (POST to finished) and exp_cpu (the server's CPU meanwhile)
+  local r="$1"
+  rm -rf "$out/data/cache"/* 2>/dev/null || true  # a fresh Z_b, as the sweep's fresh cache folder gives it
+  local c0 t0 t1 c1 state
+  c0=$(server_cpu)
   t0=$(date +%s.%N)
   id=$(curl -sf -X POST -H 'Content-Type: application/json' -d "$body" "$url/api/experiments" |
     python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])')
-  while :; do
-    state=$(curl -sf "$url/api/experiments/$id" | python3 -c 'import json,sys; print(json.load(sys.stdin)["state"])')
-    [ "$state" = queued ] || [ "$state" = running ] || break
-    sleep 0.1
-  done
+  # Polled cheaply (curl and grep, no interpreter), so the poll takes no CPU worth counting from the server.
+  while curl -sf "$url/api/experiments/$id" | grep -Eq '"state":"(queued|running)"'; do sleep 0.2; done
   t1=$(date +%s.%N)
+  c1=$(server_cpu)
+  state=$(curl -sf "$url/api/experiments/$id" | grep -Eo '"state":"[a-z]+"' | cut -d'"' -f4)
   [ "$state" = finished ] || { echo "experiment $id ended $state"; exit 1; }
   curl -sf "$url/api/experiments/$id/results/runs.csv" >"$out/server-$r.csv"
-  cmp -s "$out/sweep-$r/runs.csv" "$out/server-$r.csv" && same=yes || same=NO
   exp_s=$(python3 -c "print($t1 - $t0)")
+  exp_cpu=$(python3 -c "print($c1 - $c0)")
+}
+ratios=() cpu_ratios=()
+for r in $(seq "$repeat"); do
+  # Alternating which goes first, so a drift in the machine's load does not favour one side.
+  if [ $((r % 2)) -eq 1 ]; then run_sweep "$r"; run_experiment "$r"; first=sweep; else run_experiment "$r"; run_sweep "$r"; first=server; fi
+  cmp -s "$out/sweep-$r/runs.csv" "$out/server-$r.csv" && same=yes || same=NO
   ratio=$(python3 -c "print(f'{$exp_s / $sweep_s:.3f}')")
+  cpu_ratio=$(python3 -c "print(f'{$exp_cpu / $sweep_cpu:.3f}')")
   ratios+=("$ratio")
-  printf 'repeat %d: curio sweep %.1f s, server experiment %.1f s, ratio %s (runs.csv identical: %s)\n' \
-    "$r" "$sweep_s" "$exp_s" "$ratio" "$same"
+  cpu_ratios+=("$cpu_ratio")
+  printf 'repeat %d (%s first): curio sweep %.1f s (%.1f s CPU), server experiment %.1f s (%.1f s CPU): ratio %s, CPU ratio %s; runs.csv identical: %s\n' \
+    "$r" "$first" "$sweep_s" "$sweep_cpu" "$exp_s" "$exp_cpu" "$ratio" "$cpu_ratio" "$same"
   curl -sf -X DELETE "$url/api/experiments/$id" >/dev/null
 done
+python3 -c 'import statistics,sys; print(f"median CPU ratio {statistics.median(map(float, sys.argv[1:])):.3f}")' "${cpu_ratios[@]}"
 python3 -c 'import statistics,sys; print(f"median ratio {statistics.median(map(float, sys.argv[1:])):.3f} (target <= 1.2)")' "${ratios[@]}"

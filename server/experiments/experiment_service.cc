@@ -304,6 +304,7 @@ void ExperimentService::fail(Experiment& e, const std::string& error) {
 
 void ExperimentService::prepare(const std::shared_ptr<Experiment>& e, const Cancel& cancel) {
   auto prepared = std::make_shared<Prepared>();
+  const auto t0 = Clock::now();
   std::string error;
   try {
     RunSettings settings;
@@ -331,8 +332,11 @@ void ExperimentService::prepare(const std::shared_ptr<Experiment>& e, const Canc
   std::lock_guard<std::mutex> lock(mutex_);
   if (e->cancel == cancel) e->preparing = false;  // a newer run may be preparing already
   if (e->cancel == cancel && !cancel->load()) {
-    if (error.empty())
+    if (error.empty()) {
       e->prepared = std::move(prepared);
+      log_info("experiments", "experiment " + std::to_string(e->id) + ": maps, truth and Z_b ready in " +
+                                  std::to_string(std::chrono::duration<double>(Clock::now() - t0).count()) + " s");
+    }
     else
       fail(*e, "preparing the maps: " + error);
   }
@@ -383,6 +387,10 @@ void ExperimentService::finish(const std::shared_ptr<Experiment>& e, const Cance
   if (e->cancel == cancel) e->finishing = false;
   if (e->cancel == cancel && !cancel->load() && !e->removed && !shut_down_) {
     if (error.empty()) {
+      log_info("experiments", "experiment " + std::to_string(e->id) + ": " + std::to_string(e->jobs.size()) +
+                                  " jobs finished, " +
+                                  std::to_string(std::chrono::duration<double>(Clock::now() - e->run_started).count()) +
+                                  " s since this run started");
       e->results_ready = true;
       set_state(*e, ExperimentState::kFinished);
     } else {

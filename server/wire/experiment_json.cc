@@ -104,6 +104,7 @@ nlohmann::json jobs_json(const std::vector<ExperimentJob>& jobs) {
                           {"planner", j.planner}, {"restart", j.restart}, {"done", j.done}};
     if (j.done) {
       job["seed"] = j.seed;
+      job["seed_text"] = std::to_string(j.seed);  // exact for clients whose numbers are doubles
       job["start"] = {j.start_col, j.start_row};
     }
     out.push_back(std::move(job));

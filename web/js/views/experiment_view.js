@@ -32,7 +32,7 @@ function summary(m) {
 export function mountExperiment(main, idText) {
   const id = Number(idText);
   const head = h('div', {});
-  const panels = h('div', {class: 'compare-grid'});
+  const panels = h('div', {class: 'experiment-panels'});
   const tableBox = h('section', {class: 'panel', 'aria-labelledby': 'exp-aggregate'});
   const downloads = h('section', {class: 'panel downloads', 'aria-labelledby': 'exp-downloads'});
   const jobsBox = h('div', {});
@@ -118,7 +118,7 @@ export function mountExperiment(main, idText) {
         h('thead', {}, h('tr', {}, ['job', 'map', 'planner', 'restart', 'start', 'seed', 'done'].map(t => h('th', {scope: 'col'}, t)))),
         h('tbody', {}, list.map(j => h('tr', {},
           h('td', {class: 'num'}, j.index), h('td', {}, j.map), h('td', {}, j.planner), h('td', {class: 'num'}, j.restart),
-          h('td', {}, j.start ? `(${j.start[0]}, ${j.start[1]})` : '–'), h('td', {}, j.done ? String(j.seed) : '–'),
+          h('td', {}, j.start ? `(${j.start[0]}, ${j.start[1]})` : '–'), h('td', {}, j.done ? j.seed_text : '–'),
           h('td', {}, j.done ? 'yes' : 'no')))))));
     } catch (e) {
       fill(jobsBox, h('p', {class: 'muted'}, e.message));
