@@ -4,21 +4,21 @@
 # the server's experiment takes at most 1.2x the sweep's time.
 #
 #   bench/experiment_vs_sweep.sh [--build DIR] [--restarts 10] [--lengths 20,40,80,160,320]
-#                                [--planners a,b,...] [--budget N] [--threads 2] [--size 1024] [--repeat 1]
+#                                [--planners a,b,...] [--budget N] [--threads 2] [--size 1024] [--repeat 1] [--poll 0.5]
 #
 # The map: a size x size texture mosaic (gimp-data photographs, scripts/fetch-data.sh)
 # at 16 px cells. Both sides compute Z_b (cached neither time: fresh cache folders)
 # and run every job; the sweep's time is its own `seconds` (runs.json), which also
 # counts extracting the map's words; the experiment's is from its POST until
 # GET /api/experiments/{id} says finished (the server extracted the words at upload,
-# so that is not counted), polled every 0.2 s with curl and grep. Each repeat runs the sweep first,
+# so that is not counted), polled every --poll seconds with curl and grep. Each repeat runs the sweep first,
 # then the experiment, or the other way round (alternating). Prints both times, their CPU
 # seconds (the sweep's command; the server process's while it ran) and their ratios per
 # repeat, and the median ratios. On a shared machine the CPU ratio says whether the server
 # does more work; the wall-clock ratio is the target's.
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
-build="$src/build" restarts=10 lengths=20,40,80,160,320 budget="" threads=2 size=1024 repeat=1
+build="$src/build" poll=0.5 restarts=10 lengths=20,40,80,160,320 budget="" threads=2 size=1024 repeat=1
 planners=random-walk,stochastic-coverage,word-perplexity,topic-perplexity
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -30,6 +30,7 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift 2 ;;
     --size) size="$2"; shift 2 ;;
     --repeat) repeat="$2"; shift 2 ;;
+    --poll) poll="$2"; shift 2 ;;
     *) echo "unknown option $1 (see the header of $0)"; exit 2 ;;
   esac
 done
@@ -77,7 +78,7 @@ run_experiment() {  # sets exp_s (POST to finished) and exp_cpu (the server's CP
   id=$(curl -sf -X POST -H 'Content-Type: application/json' -d "$body" "$url/api/experiments" |
     python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])')
   # Polled cheaply (curl and grep, no interpreter), so the poll takes no CPU worth counting from the server.
-  while curl -sf "$url/api/experiments/$id" | grep -Eq '"state":"(queued|running)"'; do sleep 0.2; done
+  while curl -sf "$url/api/experiments/$id" | grep -Eq '"state":"(queued|running)"'; do sleep "$poll"; done
   t1=$(date +%s.%N)
   c1=$(server_cpu)
   state=$(curl -sf "$url/api/experiments/$id" | grep -Eo '"state":"[a-z]+"' | cut -d'"' -f4)
