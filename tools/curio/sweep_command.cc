@@ -11,17 +11,17 @@
 #include <thread>
 
 #include "core/io/atomic_file.h"
+#include "core/render/sweep_plots.h"
+#include "core/report/sweep_statistics.h"
+#include "core/report/sweep_table.h"
+#include "core/simd/kernel_choice.h"
 #include "json/json_text.h"
 #include "json/parameters_json.h"
-#include "core/simd/kernel_choice.h"
+#include "json/sweep_statistics_json.h"
 #include "tools/curio/commands.h"
 #include "tools/curio/explore_options.h"
 #include "tools/curio/map_words.h"
 #include "tools/curio/progress_bar.h"
-#include "core/render/sweep_plots.h"
-#include "core/report/sweep_statistics.h"
-#include "core/report/sweep_table.h"
-#include "json/sweep_statistics_json.h"
 
 namespace curio::cli {
 namespace {
