@@ -240,10 +240,10 @@ void Session::compute_results() {
       results_ready_ = true;
       results_error_.clear();
     }
+    if (context_.events) context_.events->results(id_, map_id_, &report, "");
     // Ended, and its results are on disk: the model is not needed again (the
     // view viewers and cell queries read stays), so a stored session costs disk.
     if (has_ended(state())) run_.reset();
-    if (context_.events) context_.events->results(id_, map_id_, &report, "");
   } catch (const std::exception& e) {
     const std::string why = std::string("results could not be computed: ") + e.what();
     log_error("sessions", "session " + std::to_string(id_) + ": " + why);
