@@ -379,7 +379,28 @@ paths:
           description: The file, as an attachment
           content:
             text/csv: {schema: {type: string}}
-            application/json: {schema: {type: object, description: "curio sweep's runs.json: experiment, map_ids, maps, planners, lengths, restarts, seed, jobs, parameters, planner_params, statistics"}}
+            application/json:
+              schema:
+                type: object
+                description: "curio sweep's runs.json: what ran, and the paired statistics"
+                properties:
+                  experiment: {type: integer}
+                  map_ids: {type: array, items: {type: integer}}
+                  maps: {type: array, items: {type: string}}
+                  labels: {type: array, items: {type: string}}
+                  ignore: {type: integer, nullable: true}
+                  planners: {type: array, items: {type: string}}
+                  lengths: {type: array, items: {type: integer}}
+                  restarts: {type: integer}
+                  seed: {type: integer}
+                  shard: {type: string}
+                  jobs: {type: integer}
+                  threads: {type: integer}
+                  kernel: {type: string}
+                  seconds: {type: number}
+                  parameters: {type: object, additionalProperties: true, description: "every run parameter, as in summary.json"}
+                  planner_params: {type: object, additionalProperties: true, description: "each planner's parameters, by name"}
+                  statistics: {type: object, additionalProperties: true, description: "the paired Wilcoxon tests, as curio sweep writes them"}
             image/png: {schema: {type: string, format: binary}}
             image/svg+xml: {schema: {type: string}}
         "404": {description: "No such experiment or file (a plot needs values to draw: mi_vs_truth needs labelled maps)", content: {application/problem+json: {schema: {$ref: "#/components/schemas/Problem"}}}}
@@ -768,15 +789,15 @@ components:
       type: object
       required: [lists, parameters, planner_params]
       properties:
-        lists: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}, description: "map_ids, planners, lengths (type list)"}
-        parameters: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}
-        planner_params: {type: object, additionalProperties: {type: array, items: {$ref: "#/components/schemas/ParameterSpec"}}, description: "each planner's own parameters, by planner name"}
-    ParameterSpec:
+        lists: {type: array, items: {$ref: "#/components/schemas/ExperimentParameterSpec"}, description: "map_ids, planners, lengths (type list)"}
+        parameters: {type: array, items: {$ref: "#/components/schemas/ExperimentParameterSpec"}}
+        planner_params: {type: object, additionalProperties: {type: array, items: {$ref: "#/components/schemas/ExperimentParameterSpec"}}, description: "each planner's own parameters, by planner name"}
+    ExperimentParameterSpec:
       type: object
       required: [name, type, description]
       properties:
         name: {type: string}
-        type: {type: string, enum: [integer, number, choice, flag, cell, object, list]}
+        type: {type: string, enum: [integer, number, string, boolean, cell, object, list]}
         default: {description: "the default value, if it has one"}
         min: {type: number}
         max: {type: number}
@@ -855,7 +876,7 @@ components:
               nmi_zb_truth_words: {type: number, nullable: true}
               mi_zb_truth_cells: {type: number, nullable: true}
               nmi_zb_truth_cells: {type: number, nullable: true}
-    Summary:
+    MeanSd:
       type: object
       required: [mean, sd, n]
       properties:
@@ -881,14 +902,14 @@ components:
           type: object
           description: "mi/nmi against the truth and the batch labels, per word and per cell"
           properties:
-            mi_truth_words: {$ref: "#/components/schemas/Summary"}
-            nmi_truth_words: {$ref: "#/components/schemas/Summary"}
-            mi_truth_cells: {$ref: "#/components/schemas/Summary"}
-            nmi_truth_cells: {$ref: "#/components/schemas/Summary"}
-            mi_batch_words: {$ref: "#/components/schemas/Summary"}
-            nmi_batch_words: {$ref: "#/components/schemas/Summary"}
-            mi_batch_cells: {$ref: "#/components/schemas/Summary"}
-            nmi_batch_cells: {$ref: "#/components/schemas/Summary"}
+            mi_truth_words: {$ref: "#/components/schemas/MeanSd"}
+            nmi_truth_words: {$ref: "#/components/schemas/MeanSd"}
+            mi_truth_cells: {$ref: "#/components/schemas/MeanSd"}
+            nmi_truth_cells: {$ref: "#/components/schemas/MeanSd"}
+            mi_batch_words: {$ref: "#/components/schemas/MeanSd"}
+            nmi_batch_words: {$ref: "#/components/schemas/MeanSd"}
+            mi_batch_cells: {$ref: "#/components/schemas/MeanSd"}
+            nmi_batch_cells: {$ref: "#/components/schemas/MeanSd"}
     ExperimentJob:
       type: object
       required: [index, map_id, map, planner, restart, done]

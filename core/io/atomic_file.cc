@@ -3,7 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cstdint>
+#include <string>
 #include <cstring>
 #include <system_error>
 
@@ -37,7 +40,10 @@ void sync_directory(const fs::path& dir) {
 
 void write_file_atomically(const fs::path& path, const std::string& bytes) {
   // Temporary names end in ".tmp": the store removes any left by a crash at start.
-  const fs::path tmp = path.string() + ".tmp";
+  // Each write has its own, so two writers of one file (two sessions caching
+  // the same Z_b) never rename each other's temporary away: the last rename wins.
+  static std::atomic<std::uint64_t> writes{0};
+  const fs::path tmp = path.string() + "." + std::to_string(::getpid()) + "-" + std::to_string(++writes) + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot create", tmp, errno);
   std::size_t done = 0;

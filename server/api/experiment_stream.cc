@@ -64,7 +64,7 @@ UpgradeHandler make_experiment_stream_endpoint(ExperimentService& experiments, S
             return std::string();  // deleted meanwhile: the viewer says goodbye
           }
         },
-        WebsocketViewer::Snapshot{}, queue);
+        WebsocketViewer::Snapshot{}, WebsocketViewer::Ending{}, queue);
     viewer->start(std::move(req));
     return std::nullopt;
   };

@@ -261,6 +261,28 @@ try:
         fail(f"a stream from no browser: {status}, expected 101")
     upgrade("/api/sessions/999/stream")
 
+    # Experiments (the paper's experiment as a resource) on the same map.
+    get_json("/api/experiment-parameters", "/api/experiment-parameters")
+    spec = {"map_ids": [m], "planners": ["random-walk"], "lengths": [2, 4], "restarts": 1, "K": 3,
+            "budget": 2000, "batch_sweeps": 5, "seed": 7}
+    call("POST", "/api/experiments", "/api/experiments", {**spec, "lengths": []}, expect=422)
+    x = json.loads(call("POST", "/api/experiments", "/api/experiments", spec, expect=201)[2])["id"]
+    xp = f"/api/experiments/{x}"
+    wait_for(xp, "/api/experiments/{id}", lambda e: e["state"] in ("finished", "failed"), "the experiment to finish")
+    get_json("/api/experiments", "/api/experiments")
+    call("POST", xp + "/cancel", "/api/experiments/{id}/{action}", expect=409)
+    for table in ("runs", "aggregate"):
+        get_json(f"{xp}/{table}", "/api/experiments/{id}/" + table)
+        call("GET", f"{xp}/{table}?format=csv", "/api/experiments/{id}/" + table, expect=200)
+    get_json(xp + "/jobs", "/api/experiments/{id}/jobs")
+    call("GET", xp + "/results/runs.csv", "/api/experiments/{id}/results/{file}", expect=200)
+    status, _ = upgrade(xp + "/stream")
+    if status != 101:
+        fail(f"an experiment's stream: {status}, expected 101")
+    exercised.add(("get", "/api/experiments/{id}/stream"))
+    call("DELETE", xp, "/api/experiments/{id}", expect=204)
+    call("GET", xp, "/api/experiments/{id}", expect=404)
+
     call("DELETE", mp, "/api/maps/{id}", expect=409)
     call("DELETE", f"/api/sessions/{other}", "/api/sessions/{id}", expect=204)
     call("DELETE", f"/api/sessions/{other}", "/api/sessions/{id}", expect=404)

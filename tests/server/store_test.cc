@@ -2,7 +2,9 @@
 // at all, and a start after a crash or a full disk removes what was left behind.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
+#include <thread>
 
 #include "core/io/atomic_file.h"
 #include "tests/server/test_store.h"
@@ -125,6 +127,33 @@ TEST(AtomicFile, ReplacesWholeAndNamesTheFileWhenItCannot) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("missing-folder"), std::string::npos);
   }
+  std::filesystem::remove_all(dir);
+}
+
+// Two writers of one file (two sessions caching the same Z_b at once) once
+// shared one temporary name: one renamed the other's away, and the other's
+// rename failed with "No such file or directory".
+TEST(AtomicFile, TwoWritersOfOneFileBothSucceed) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("atomic-two-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::atomic<int> failures{0};
+  const auto writer = [&](char c) {
+    for (int i = 0; i < 200; ++i) {
+      try {
+        write_file_atomically(dir / "shared", std::string(4096, c));
+      } catch (const std::exception&) {
+        ++failures;
+      }
+    }
+  };
+  std::thread a(writer, 'a'), b(writer, 'b');
+  a.join();
+  b.join();
+  EXPECT_EQ(failures.load(), 0);
+  std::ifstream in(dir / "shared");
+  const std::string got(std::istreambuf_iterator<char>(in), {});
+  EXPECT_TRUE(got == std::string(4096, 'a') || got == std::string(4096, 'b'));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "shared");
   std::filesystem::remove_all(dir);
 }
 
