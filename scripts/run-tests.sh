@@ -4,7 +4,7 @@
 # suite. Benchmarks are built (so they keep compiling) but not run; see README
 # "Performance". Browser screenshots land in build/web-artifacts/.
 # With --image, also the container image's build and smoke test
-# (docker/test-image.sh, CTest label "docker"; 20-40 minutes more, so not in CI:
+# (docker/test-image.sh, CTest label "docker"; about 20 minutes more, so not in CI:
 # docs/container.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -83,7 +83,7 @@ set_tests_properties(web_e2e PROPERTIES
 # this tree with podman and smoke-tested, the demo variant too. Only when asked
 # for (-DCURIO_TEST_IMAGE=ON; scripts/run-tests.sh --image): it debootstraps a
 # base, compiles the project again inside the image and downloads its packages,
-# about 20 to 40 minutes on two cores, which CI's budget cannot hold beside the
+# about 20 minutes on two shared cores (docs/container.md), which CI's budget cannot hold beside the
 # rest. Alone: it takes both cores and runs a server. Needs root and
 # scripts/install-deps.sh --container.
 if(CURIO_TEST_IMAGE)
