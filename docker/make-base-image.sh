@@ -62,6 +62,11 @@ rootfs_tar() {  # rootfs_tar FILE: debootstraps, cleans and packs the root file 
   rm -rf "$root"
 }
 
+# Imported again, the same files would be a new image and void every layer built on it.
+if "${podman[@]}" image exists "$tag"; then
+  echo "make-base-image: $tag is already there (podman rmi it for a fresh one)"
+  exit 0
+fi
 tarball="${cache:-$(mktemp -d "${TMPDIR:-/tmp}/curio-base.XXXXXX")}/debian-12-minbase.tar"
 if [ -n "$cache" ] && [ -s "$tarball" ]; then
   echo "make-base-image: reusing $tarball"
