@@ -35,6 +35,7 @@ add_library(curio_core
   simd/kernel_choice.cc
   util/allocator_tuning.cc
   util/version.cc
+  util/utc_time.cc
   explore/planner.cc
   explore/exploration.cc
   explore/run_evaluation.cc

@@ -1,7 +1,6 @@
 #include "core/report/run_report.h"
 
 #include <algorithm>
-#include <ctime>
 
 #include "core/render/palette.h"
 #include "core/simd/kernel_choice.h"
@@ -15,15 +14,6 @@ AgreementSet agreement_of(const RunEvaluation& e) {
 }
 
 }  // namespace
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 CheckpointResult evaluate_checkpoint(const TopicWordModel& phi, std::size_t steps, const EvaluationInputs& in) {
   return evaluate_checkpoint(label_checkpoint(phi, in), phi.num_topics, steps, in);

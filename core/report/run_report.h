@@ -13,6 +13,7 @@
 
 #include "core/explore/run_evaluation.h"
 #include "core/explore/run_parameters.h"
+#include "core/util/utc_time.h"
 
 namespace curio {
 
@@ -86,7 +87,5 @@ RunReport make_run_report(const Exploration& run, const RunSettings& settings, c
                           const std::vector<CheckpointResult>& earlier, RunContext context,
                           std::optional<MapLabels> final_zp = std::nullopt);
 
-// "2026-12-16T02:30:00Z".
-std::string utc_now();
 
 }  // namespace curio

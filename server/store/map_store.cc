@@ -1,7 +1,8 @@
 #include "server/store/map_store.h"
 
-#include <ctime>
 #include <set>
+
+#include "core/util/utc_time.h"
 
 namespace curio::server {
 
@@ -28,15 +29,6 @@ MapRecord read_record(const Database::Statement& s) {
   r.created_at = s.text(11);
   r.summary_json = s.text(12);
   return r;
-}
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 std::string extension_of(const std::string& format) {
@@ -91,7 +83,7 @@ MapRecord MapStore::add(const std::string& name, int width, int height, const st
       .bind(3, std::int64_t{height})
       .bind(4, static_cast<std::int64_t>(image.size()))
       .bind(5, format)
-      .bind(6, now_utc())
+      .bind(6, utc_now())
       .bind(7, extension_of(format))
       .step();
   const std::int64_t id = tx.last_insert_id();
