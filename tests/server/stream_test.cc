@@ -160,11 +160,12 @@ TEST_F(StreamTest, TwoViewersSeeIdenticalStepSequences) {
   };
   const auto sa = collect(*a), sb = collect(*b);
   // After each step came its binary label grid: 16-byte header, one u16 per cell.
-  a->ws.write(net::buffer(std::string(R"({"type":"resync"})")));
-  auto hello = a->read();
-  while (hello["type"] == "results") hello = a->read();  // the session finished: its results may come first
+  // A finished session's stream closes once its results are out, so the
+  // snapshot is read by a viewer joining now (a resync on `a` would race the close).
+  auto late = connect(id);
+  const auto hello = late->read();
   EXPECT_EQ(hello["type"], "hello");
-  const auto grid = a->read();
+  const auto grid = late->read();
   EXPECT_EQ(grid["type"], "grid");
   EXPECT_EQ(grid["magic"], "CLG1");
   EXPECT_EQ(grid["steps"], 6);
