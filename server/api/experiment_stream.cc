@@ -1,5 +1,7 @@
 #include "server/api/experiment_stream.h"
 
+#include "server/api/stream_endpoint.h"
+
 #include "json/json_text.h"
 #include "server/errors/service_error.h"
 #include "server/http/url.h"
@@ -10,7 +12,7 @@ namespace curio::server {
 
 namespace {
 
-constexpr std::string_view kPrefix = "/api/experiments/", kSuffix = "/stream";
+constexpr std::string_view kPrefix = "/api/experiments/";
 
 nlohmann::json frame_data(const ExperimentInfo& info, const std::vector<AggregateRow>& aggregate) {
   return {{"experiment", experiment_json(info)}, {"aggregate", aggregate_json(aggregate)}};
@@ -37,24 +39,17 @@ UpgradeHandler make_experiment_stream_endpoint(ExperimentService& experiments, S
                                                std::size_t max_viewers) {
   return [&experiments, &hub, open_viewers, queue, max_viewers](boost::beast::tcp_stream& stream,
                                                                 Request& req) -> std::optional<Response> {
-    const std::string path = split_target(req.target()).path;
-    const bool shaped = path.size() > kPrefix.size() + kSuffix.size() && path.starts_with(kPrefix) && path.ends_with(kSuffix);
-    const std::string id_text = shaped ? path.substr(kPrefix.size(), path.size() - kPrefix.size() - kSuffix.size()) : "";
-    if (id_text.empty() || id_text.size() > 18 || id_text.find_first_not_of("0123456789") != std::string::npos)
+    const std::optional<std::int64_t> target_id = stream_target_id(split_target(req.target()).path, kPrefix);
+    if (!target_id)
       return problem_response(http::status::not_found, "No stream here",
                               "an experiment's stream is served at /api/experiments/{id}/stream, {id} an experiment id",
                               req.version());
-    const std::int64_t id = std::stoll(id_text);
+    const std::int64_t id = *target_id;
     if (!experiments.exists(id))
       return problem_response(http::status::not_found, "Unknown experiment",
-                              "no experiment with id " + id_text + ": GET /api/experiments lists them", req.version());
-    if (open_viewers() >= max_viewers) {
-      Response r = problem_response(http::status::service_unavailable, "Too many viewers",
-                                    std::to_string(max_viewers) + " streams are open, the server's limit: retry later",
-                                    req.version());
-      r.set(http::field::retry_after, "10");
-      return r;
-    }
+                              "no experiment with id " + std::to_string(id) + ": GET /api/experiments lists them",
+                              req.version());
+    if (open_viewers() >= max_viewers) return too_many_viewers(max_viewers, req.version());
     auto viewer = std::make_shared<WebsocketViewer>(
         std::move(stream), hub, id,
         [&experiments, id] {

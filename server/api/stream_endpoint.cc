@@ -36,29 +36,38 @@ std::optional<std::string> ending_of(SessionService& sessions, StreamHub& hub, s
 
 }  // namespace
 
+std::optional<std::int64_t> stream_target_id(const std::string& path, std::string_view prefix) {
+  constexpr std::string_view suffix = "/stream";
+  if (path.size() <= prefix.size() + suffix.size() || !path.starts_with(prefix) || !path.ends_with(suffix))
+    return std::nullopt;
+  const std::string id_text = path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
+  if (id_text.size() > 18 || id_text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stoll(id_text);
+}
+
+Response too_many_viewers(std::size_t max_viewers, unsigned version) {
+  Response r = problem_response(http::status::service_unavailable, "Too many viewers",
+                                std::to_string(max_viewers) + " streams are open, the server's limit: retry later",
+                                version);
+  r.set(http::field::retry_after, "10");
+  return r;
+}
+
 UpgradeHandler make_stream_endpoint(SessionService& sessions, StreamHub& hub, QueueLimits queue,
                                     std::size_t max_viewers) {
   return [&sessions, &hub, queue, max_viewers](boost::beast::tcp_stream& stream,
                                                Request& req) -> std::optional<Response> {
-    const std::string path = split_target(req.target()).path;
-    const std::string prefix = "/api/sessions/", suffix = "/stream";
-    const bool shaped = path.size() > prefix.size() + suffix.size() && path.starts_with(prefix) && path.ends_with(suffix);
-    const std::string id_text = shaped ? path.substr(prefix.size(), path.size() - prefix.size() - suffix.size()) : "";
-    if (id_text.empty() || id_text.size() > 18 || id_text.find_first_not_of("0123456789") != std::string::npos)
+    const std::optional<std::int64_t> target_id = stream_target_id(split_target(req.target()).path, "/api/sessions/");
+    if (!target_id)
       return problem_response(http::status::not_found, "No stream here",
                               "WebSocket streams are served at /api/sessions/{id}/stream, {id} a session id",
                               req.version());
-    const std::int64_t id = std::stoll(id_text);
+    const std::int64_t id = *target_id;
     if (!sessions.exists(id))
       return problem_response(http::status::not_found, "Unknown session",
-                              "no session with id " + id_text + ": GET /api/sessions lists them", req.version());
-    if (hub.viewers() >= max_viewers) {
-      Response r = problem_response(http::status::service_unavailable, "Too many viewers",
-                                    std::to_string(max_viewers) + " streams are open, the server's limit: retry later",
-                                    req.version());
-      r.set(http::field::retry_after, "10");
-      return r;
-    }
+                              "no session with id " + std::to_string(id) + ": GET /api/sessions lists them",
+                              req.version());
+    if (hub.viewers() >= max_viewers) return too_many_viewers(max_viewers, req.version());
     auto viewer = std::make_shared<WebsocketViewer>(
         std::move(stream), hub, id,
         [&sessions, id] {
