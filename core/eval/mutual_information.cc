@@ -11,13 +11,17 @@ namespace {
 class Reindex {
  public:
   explicit Reindex(bool small_values) : dense_(small_values ? 65536 : 0, kUnset) {}
-  std::uint32_t operator()(std::uint32_t value) {
+  void see(std::uint32_t value) {
     if (!dense_.empty()) {
       std::uint32_t& slot = dense_[value];
       if (slot == kUnset) slot = count_++;
-      return slot;
+    } else if (sparse_.try_emplace(value, count_).second) {
+      ++count_;
     }
-    return sparse_.try_emplace(value, count_).second ? count_++ : sparse_[value];
+  }
+  // The index of a value already seen.
+  std::uint32_t operator[](std::uint32_t value) const {
+    return dense_.empty() ? sparse_.find(value)->second : dense_[value];
   }
   std::size_t size() const { return count_; }
 
@@ -34,23 +38,30 @@ LabelAgreement compare(std::span<const T> a, std::span<const T> b, std::uint32_t
     throw std::invalid_argument("labellings differ in length: " + std::to_string(a.size()) + " vs " +
                                 std::to_string(b.size()));
   // Dense re-indexing keeps the contingency table small whatever the label
-  // values; 16-bit labels use a direct table (this runs over millions of words).
+  // values; 16-bit labels use a direct table. Two passes over the labels (index,
+  // then count) rather than storing every pair's indices: this runs over
+  // millions of words several times per run report, and the stored indices
+  // cost more in page faults than the second pass does.
   Reindex index_a(sizeof(T) <= 2), index_b(sizeof(T) <= 2);
-  std::vector<std::uint32_t> ia, ib;
-  ia.reserve(a.size());
-  ib.reserve(a.size());
+  std::size_t items = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::uint32_t x = a[i], y = b[i];
     if (x == ignore || y == ignore) continue;
-    ia.push_back(index_a(x));
-    ib.push_back(index_b(y));
+    index_a.see(x);
+    index_b.see(y);
+    ++items;
   }
   LabelAgreement out;
-  out.items = ia.size();
+  out.items = items;
   if (out.items == 0) return out;
   const std::size_t na = index_a.size(), nb = index_b.size();
-  std::vector<double> joint(na * nb, 0.0), pa(na, 0.0), pb(nb, 0.0);
-  for (std::size_t i = 0; i < ia.size(); ++i) joint[ia[i] * nb + ib[i]] += 1.0;
+  std::vector<std::uint64_t> pair_counts(na * nb, 0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::uint32_t x = a[i], y = b[i];
+    if (x == ignore || y == ignore) continue;
+    ++pair_counts[index_a[x] * nb + index_b[y]];
+  }
+  std::vector<double> joint(pair_counts.begin(), pair_counts.end()), pa(na, 0.0), pb(nb, 0.0);
   const double n = static_cast<double>(out.items);
   for (std::size_t x = 0; x < na; ++x)
     for (std::size_t y = 0; y < nb; ++y) {

@@ -75,25 +75,31 @@ RunEvaluation agreement_of_labelling(const MapLabels& zp_labels, int num_topics,
   return e;
 }
 
+ReferenceAgreement reference_agreement(const CellWords& words, int num_topics, std::uint64_t seed,
+                                       const GroundTruth* truth, const std::vector<TopicLabel>* batch) {
+  ReferenceAgreement r;
+  if (!truth) return r;
+  Rng rng(seed ^ 0xabcdefULL);
+  std::vector<TopicLabel> random(words.num_words());
+  for (auto& z : random) z = static_cast<TopicLabel>(rng.below(num_topics));
+  r.random_truth_words = agree(random, truth->word_class);
+  if (batch) {
+    r.batch_truth_words = agree(*batch, truth->word_class);
+    r.batch_truth_cells = agree(cell_majority_labels(words, *batch, num_topics), truth->cell_class);
+  }
+  return r;
+}
+
 RunEvaluation evaluate_labelling(MapLabels zp_labels, int num_topics, const CellWords& words, std::uint64_t seed,
-                                 const GroundTruth* truth, const std::vector<TopicLabel>* batch) {
+                                 const GroundTruth* truth, const std::vector<TopicLabel>* batch,
+                                 const ReferenceAgreement* references) {
   RunEvaluation e = agreement_of_labelling(zp_labels, num_topics, words, truth, batch);
+  static_cast<ReferenceAgreement&>(e) =
+      references ? *references : reference_agreement(words, num_topics, seed, truth, batch);
   e.map = std::move(zp_labels);
   const std::span<const TopicLabel> zp(e.map.word_labels);
-  if (truth) {
-    Rng rng(seed ^ 0xabcdefULL);
-    std::vector<TopicLabel> random(words.num_words());
-    for (auto& z : random) z = static_cast<TopicLabel>(rng.below(num_topics));
-    e.random_truth_words = agree(random, truth->word_class);
-    e.colour_of_topic = align_topics(zp, num_topics, truth->word_class, std::max(1, truth->num_classes));
-  }
-  if (batch) {
-    if (truth) {
-      e.batch_truth_words = agree(*batch, truth->word_class);
-      e.batch_truth_cells = agree(cell_majority_labels(words, *batch, num_topics), truth->cell_class);
-    }
-    if (!truth) e.colour_of_topic = align_topics(zp, num_topics, *batch, num_topics);
-  }
+  if (truth) e.colour_of_topic = align_topics(zp, num_topics, truth->word_class, std::max(1, truth->num_classes));
+  else if (batch) e.colour_of_topic = align_topics(zp, num_topics, *batch, num_topics);
   return e;
 }
 

@@ -34,23 +34,34 @@ struct Agreement {
   double mi_bits = 0, nmi = 0;
 };
 
-struct RunEvaluation {
-  MapLabels map;                       // Z_p
-  std::optional<Agreement> truth_words, truth_cells, batch_words, batch_cells;
+// What every run on these words is read beside, whatever its path.
+struct ReferenceAgreement {
   std::optional<Agreement> random_truth_words;  // uniformly random labels: the floor
   // Z_b itself against the truth: what a path's model could reach at best with
   // these words and parameters — read every other number beside it.
   std::optional<Agreement> batch_truth_words, batch_truth_cells;
+};
+
+struct RunEvaluation : ReferenceAgreement {
+  MapLabels map;                       // Z_p
+  std::optional<Agreement> truth_words, truth_cells, batch_words, batch_cells;
   std::vector<int> colour_of_topic;    // topic → aligned class (truth, else batch), −1 if none
 };
+
+// Needs no Z_p, so it can be measured while the final labelling runs.
+ReferenceAgreement reference_agreement(const CellWords& words, int num_topics, std::uint64_t seed,
+                                       const GroundTruth* truth, const std::vector<TopicLabel>* batch);
 
 RunEvaluation evaluate_run(const TopicWordModel& phi, const CellWords& words, const LabelingOptions& labelling,
                            std::uint64_t seed, const GroundTruth* truth, const std::vector<TopicLabel>* batch);
 // The same from Z_p already computed (label_with_frozen_model(phi, words,
 // labelling, seed)): the labelling is the expensive half and needs neither the
 // truth nor Z_b, so it can be done early (while a walk goes on) and measured later.
+// `references`: reference_agreement(words, num_topics, seed, truth, batch) if
+// measured already, else measured here.
 RunEvaluation evaluate_labelling(MapLabels zp, int num_topics, const CellWords& words, std::uint64_t seed,
-                                 const GroundTruth* truth, const std::vector<TopicLabel>* batch);
+                                 const GroundTruth* truth, const std::vector<TopicLabel>* batch,
+                                 const ReferenceAgreement* references = nullptr);
 // Only what Z_p agrees with (truth_* and batch_* set; no floor, ceiling or
 // colours, and no copy of Z_p): what a checkpoint along a run reports.
 RunEvaluation agreement_of_labelling(const MapLabels& zp, int num_topics, const CellWords& words,

@@ -19,4 +19,12 @@ inline constexpr const char* kRunFiles[] = {"summary.json", "path.csv", "labelli
 void write_run_files(const std::filesystem::path& dir, const RunReport& report, const Exploration& run,
                      const cv::Mat& map_bgr, const GroundTruth* truth);
 
+// The two halves of write_run_files, for a caller that writes the first while
+// the final model's labelling is still being computed:
+// what the walk alone decides (path.csv, model.curio, truth.png) ...
+void write_walk_files(const std::filesystem::path& dir, const Exploration& run, const GroundTruth* truth);
+// ... and what needs the report's labelling and colours (labelling.png, path.png).
+void write_labelling_pictures(const std::filesystem::path& dir, const RunReport& report, const Exploration& run,
+                              const cv::Mat& map_bgr);
+
 }  // namespace curio

@@ -34,7 +34,7 @@ RunReport make_run_report(const Exploration& run, const RunSettings& settings, c
   const CellGrid& grid = in.words->grid();
   const TopicWordModel phi = run.model().topic_word_model();
   const RunEvaluation e = evaluate_labelling(final_zp ? std::move(*final_zp) : label_checkpoint(phi, in), phi.num_topics,
-                                             *in.words, in.seed, in.truth, in.batch);
+                                             *in.words, in.seed, in.truth, in.batch, in.references);
   r.map = std::move(context.map);
   r.timings = context.timings;
   r.started_at = std::move(context.started_at);

@@ -45,6 +45,7 @@ struct EvaluationInputs {
   const std::vector<TopicLabel>* batch = nullptr;  // Z_b, if computed
   LabelingOptions labelling;
   std::uint64_t seed = 0;
+  const ReferenceAgreement* references = nullptr;  // measured already, if given
 };
 
 struct RunReport {

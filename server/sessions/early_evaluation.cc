@@ -1,5 +1,7 @@
 #include "server/sessions/early_evaluation.h"
 
+#include <algorithm>
+
 #include "core/explore/run_evaluation.h"
 
 namespace curio::server {
@@ -40,12 +42,22 @@ std::vector<TopicLabel> EarlyEvaluation::batch() {
   return work->take();
 }
 
-std::vector<std::pair<std::size_t, MapLabels>> EarlyEvaluation::checkpoint_labels() {
+std::vector<std::pair<std::size_t, MapLabels>> EarlyEvaluation::checkpoint_labels_before(std::size_t steps) {
   std::vector<std::pair<std::size_t, MapLabels>> out;
-  auto works = std::move(checkpoints_);
-  checkpoints_.clear();
-  for (auto& [steps, work] : works) out.emplace_back(steps, work->take());
+  const auto later = std::find_if(checkpoints_.begin(), checkpoints_.end(),
+                                  [steps](const auto& checkpoint) { return checkpoint.first >= steps; });
+  for (auto it = checkpoints_.begin(); it != later; ++it) out.emplace_back(it->first, it->second->take());
+  checkpoints_.erase(checkpoints_.begin(), later);
   return out;
+}
+
+std::optional<MapLabels> EarlyEvaluation::checkpoint_labels_at(std::size_t steps) {
+  const auto it = std::find_if(checkpoints_.begin(), checkpoints_.end(),
+                               [steps](const auto& checkpoint) { return checkpoint.first == steps; });
+  if (it == checkpoints_.end()) return std::nullopt;
+  const auto work = std::move(it->second);
+  checkpoints_.erase(it);
+  return work->take();
 }
 
 void EarlyEvaluation::cancel() {

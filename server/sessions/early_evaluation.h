@@ -10,6 +10,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -30,8 +31,11 @@ class EarlyEvaluation {
   void after_step(const Exploration& run, bool begin_now);
   // Z_b: computed here if it has not begun, else waited for.
   std::vector<TopicLabel> batch();
-  // Z_p of every checkpoint passed, in step order, the same way; once only.
-  std::vector<std::pair<std::size_t, MapLabels>> checkpoint_labels();
+  // Z_p of every checkpoint passed before step `steps`, in step order, the
+  // same way; once only ...
+  std::vector<std::pair<std::size_t, MapLabels>> checkpoint_labels_before(std::size_t steps);
+  // ... and of the checkpoint at `steps` (the last step's), if there is one.
+  std::optional<MapLabels> checkpoint_labels_at(std::size_t steps);
   // Work not begun will not be (the session is deleted or the server stops).
   void cancel();
 

@@ -231,9 +231,17 @@ void Session::compute_results() {
     if (deleted_ || results_ready_ || steps_done_ == 0 || context_.results_dir.empty() || context_.stopping) return;
   }
   try {
-    std::vector<TopicLabel> batch = early_.batch();
-    SessionRun run{id_, map_id_, context_.maps.name(map_id_), started_at_, run_.get(), &settings_, words_,
-                   early_.checkpoint_labels(), std::move(batch)};
+    const std::size_t taken = run_->records().size();
+    SessionRun run{.session = id_,
+                   .map_id = map_id_,
+                   .map_name = context_.maps.name(map_id_),
+                   .started_at = started_at_,
+                   .run = run_.get(),
+                   .settings = &settings_,
+                   .words = words_,
+                   .batch = early_.batch(),
+                   .earlier_checkpoint_labels = early_.checkpoint_labels_before(taken),
+                   .final_labels = [this, taken] { return early_.checkpoint_labels_at(taken); }};
     const RunReport report = write_session_results(run, context_, results_dir());
     {
       std::lock_guard<std::mutex> lock(mutex_);

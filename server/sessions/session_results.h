@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 #include "core/report/checkpoints.h"
 #include "core/report/run_report.h"
@@ -16,12 +18,16 @@ struct SessionRun {
   const Exploration* run = nullptr;
   const RunSettings* settings = nullptr;
   std::shared_ptr<const CellWords> words;
-  std::vector<std::pair<std::size_t, MapLabels>> checkpoint_labels;  // Z_p at each checkpoint, in step order
-  std::vector<TopicLabel> batch;                                     // Z_b
+  std::vector<TopicLabel> batch;                                        // Z_b
+  // Z_p at each checkpoint before the last step, in step order ...
+  std::vector<std::pair<std::size_t, MapLabels>> earlier_checkpoint_labels;
+  // ... and the final model's, asked for only once everything that does not
+  // need it is done (it may still be being computed); nullopt: computed here.
+  std::function<std::optional<MapLabels>()> final_labels;
 };
 
 // Computes the report and writes every result file into dir, summary.json last;
-// throws (leaving no summary.json) if it cannot.
-RunReport write_session_results(const SessionRun& run, SessionContext& context, const std::filesystem::path& dir);
+// throws (leaving no summary.json) if it cannot. Takes the labellings out of run.
+RunReport write_session_results(SessionRun& run, SessionContext& context, const std::filesystem::path& dir);
 
 }  // namespace curio::server
