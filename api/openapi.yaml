@@ -132,6 +132,7 @@ paths:
         - {name: map_id, in: query, required: false, schema: {type: integer, minimum: 1}}
         - {name: state, in: query, required: false, schema: {$ref: "#/components/schemas/SessionState"}}
         - {name: planner, in: query, required: false, schema: {$ref: "#/components/schemas/PlannerName"}}
+        - {name: experiment, in: query, required: false, description: "only the sessions replaying this experiment's jobs", schema: {type: integer, minimum: 1}}
         - {name: limit, in: query, required: false, schema: {type: integer, minimum: 1, maximum: 1000, default: 100}}
         - {name: cursor, in: query, required: false, description: "next_cursor of the previous page (opaque)", schema: {type: string}}
         - {name: include, in: query, required: false, schema: {type: string, enum: [last_step]}}
@@ -538,6 +539,7 @@ components:
         <<: *run_params
         map_id: {type: integer, minimum: 1}
         autostart: {type: boolean, default: true, description: "false: the session waits in state created for a start"}
+        experiment: {type: integer, minimum: 1, description: "the experiment whose job this session runs again (its jobs' replay sets it)"}
     Candidate:
       type: object
       required: [cell, weight, perplexity]
@@ -578,10 +580,11 @@ components:
         results_archive: {type: string, description: every result file as one ZIP}
     Session:
       type: object
-      required: [id, map_id, state, actions, error, steps_done, cell_px, late_steps, params, has_truth, results_ready, created_at, started_at, finished_at, links]
+      required: [id, map_id, experiment, state, actions, error, steps_done, cell_px, late_steps, params, has_truth, results_ready, created_at, started_at, finished_at, links]
       properties: &session_properties
         id: {type: integer}
         map_id: {type: integer}
+        experiment: {type: integer, nullable: true, description: "the experiment whose job it replays, else null"}
         state: {$ref: "#/components/schemas/SessionState"}
         actions: {type: array, items: {$ref: "#/components/schemas/SessionAction"}, description: "the actions it allows now (a created session: start, step, stop)"}
         error: {type: string, description: why it failed ("" otherwise)}
@@ -859,7 +862,7 @@ components:
               planner: {type: string}
               length: {type: integer}
               restart: {type: integer}
-              seed: {type: integer, description: "64-bit: exact in the JSON, rounded by JavaScript beyond 2^53"}
+              seed: {type: integer, description: "the job's seed, below 2^53"}
               start_col: {type: integer}
               start_row: {type: integer}
               distinct_cells: {type: integer}
@@ -920,9 +923,17 @@ components:
         planner: {type: string}
         restart: {type: integer}
         done: {type: boolean}
-        seed: {type: integer, description: "once done; 64-bit"}
-        seed_text: {type: string, description: "the seed in decimal, exact for clients whose numbers are doubles"}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740991, description: "once done; below 2^53, so a session takes it"}
+        seed_text: {type: string, description: "the seed in decimal (kept for clients of earlier versions, whose seeds were 64-bit)"}
         start: {type: array, items: {type: integer}, minItems: 2, maxItems: 2, description: "[col, row], once done"}
+        replay:
+          type: object
+          additionalProperties: true
+          description: >
+            Once done: a body for POST /api/sessions that runs this job again as a session (map_id, the
+            experiment's run parameters, this job's planner, planner_params, seed, start and the longest length
+            as steps, period_ms 0). Its final agreement with the truth (summary.json vs_truth) is the job's at
+            that length; its Z_b is its own (seeded by the job's seed), so the vs_batch numbers differ.
     ExperimentFrame:
       type: object
       required: [experiment, aggregate]

@@ -50,7 +50,7 @@ std::vector<SweepJob> shard_of(const std::vector<SweepJob>& jobs, std::size_t sh
 
 std::uint64_t restart_seed(std::uint64_t sweep_seed, std::size_t map, int restart) {
   Rng rng(sweep_seed * 0x100000001b3ULL ^ (map << 32) ^ static_cast<std::uint64_t>(restart));
-  return rng();
+  return rng() >> 11;  // 53 bits: a seed every JSON client keeps exactly, and a session takes
 }
 
 std::vector<SweepResult> run_sweep_job(const SweepSpec& spec, const SweepMap& map, const SweepJob& job,

@@ -69,7 +69,8 @@ std::vector<SweepJob> sweep_jobs(const SweepSpec& spec, std::size_t num_maps);
 std::vector<SweepJob> shard_of(const std::vector<SweepJob>& jobs, std::size_t shard, std::size_t shards);
 
 // The seed and start of a restart are shared by every planner, as the paper's
-// "20 random start locations" are.
+// "20 random start locations" are. Seeds are below 2^53, so any job of a sweep
+// can be run again as a session (whose seeds stop there: exact in JSON).
 std::uint64_t restart_seed(std::uint64_t sweep_seed, std::size_t map, int restart);
 
 // One job's results at every length. With `cancel`, checked between steps, a

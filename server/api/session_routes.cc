@@ -54,7 +54,7 @@ std::string names_of(const std::vector<std::string>& names) {
 
 constexpr std::size_t kMaxPage = 1000;
 
-// ?map_id=&state=&planner=&limit=&cursor=&include=last_step, each checked by name.
+// ?map_id=&state=&planner=&experiment=&limit=&cursor=&include=last_step, each checked by name.
 SessionFilter filter_of(const RouteMatch& m) {
   SessionFilter f;
   const auto given = [&m](const char* name) -> const std::string* {
@@ -62,6 +62,7 @@ SessionFilter filter_of(const RouteMatch& m) {
     return it == m.query.end() ? nullptr : &it->second;
   };
   if (const auto* v = given("map_id")) f.map_id = positive_integer("map_id", *v);
+  if (const auto* v = given("experiment")) f.experiment = positive_integer("experiment", *v);
   if (const auto* v = given("state")) {
     f.state = parse_session_state(*v);
     std::vector<std::string> names;
@@ -113,7 +114,7 @@ void add_session_routes(Router& router, SessionService& sessions) {
     return r;
   });
   RouteOptions listing;
-  listing.query = {"map_id", "state", "planner", "limit", "cursor", "include"};
+  listing.query = {"map_id", "state", "planner", "experiment", "limit", "cursor", "include"};
   router.add(
       http::verb::get, "/api/sessions",
       [&sessions](const Request&, const RouteMatch& m) {

@@ -19,7 +19,8 @@ class ServiceError : public std::runtime_error {
     kBusy,          // a limit is reached for now; retry later (503 + Retry-After)
     kUnsupportedMedia,  // a file of a kind the server does not read (415)
     kTooLarge,      // over a size limit (413)
-    kStorageFull,   // the disk is full (507)
+    kStorageFull,   // the disk is full (507; logged: the operator's to fix)
+    kStoredLimit,   // the server keeps no more of these (507, as a full disk, but a limit of its own: not logged)
     kUnavailable,   // the server cannot do it at all now, e.g. a read-only data folder (503)
     kInternal,      // a fault of the server's own (500; the message is logged, not shown)
   };

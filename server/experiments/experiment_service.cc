@@ -22,6 +22,21 @@ ServiceError unknown_experiment(std::int64_t id) {
                       "no experiment with id " + std::to_string(id) + ": GET /api/experiments lists them");
 }
 
+// A done job's session parameters (ExperimentJob::replay).
+params::Values replay_parameters(const params::Values& experiment, const std::string& planner, const ExperimentJob& job) {
+  params::Values v;
+  for (const auto& [name, value] : experiment.all())
+    if (!name.starts_with("planner_params.")) v.set(name, value);
+  const PlannerChoice choice = parse_planner_choice(planner);
+  v.set("planner", choice.name);
+  for (const auto& [name, value] : choice.params) v.set("planner_params." + name, value);
+  v.set("steps", static_cast<std::int64_t>(job.steps));
+  v.set("seed", static_cast<std::int64_t>(job.seed));
+  v.set("start", params::Cell{job.start_col, job.start_row});
+  v.set("period_ms", std::int64_t{0});
+  return v;
+}
+
 }  // namespace
 
 const std::vector<std::string>& ExperimentService::result_files() { return experiment_result_files(); }
@@ -156,7 +171,13 @@ std::vector<ExperimentJob> ExperimentService::jobs(std::int64_t id) const {
   const auto e = find(id);
   std::vector<ExperimentJob> out;
   for (const SweepJob& j : e->jobs) {
-    ExperimentJob v{j.index, e->request.map_ids[j.map], e->map_names[j.map], j.planner, j.restart, false, 0, 0, 0, 0};
+    ExperimentJob v;
+    v.experiment = id;
+    v.index = j.index;
+    v.map_id = e->request.map_ids[j.map];
+    v.map = e->map_names[j.map];
+    v.planner = j.planner;
+    v.restart = j.restart;
     v.steps = *std::max_element(e->request.lengths.begin(), e->request.lengths.end());
     if (const auto it = e->done.find(j.index); it != e->done.end() && it->second.size() > 1) {
       const CsvTable& t = it->second;
@@ -164,6 +185,7 @@ std::vector<ExperimentJob> ExperimentService::jobs(std::int64_t id) const {
       v.seed = std::stoull(t[1][table_column(t, "seed")]);
       v.start_col = std::stoi(t[1][table_column(t, "start_col")]);
       v.start_row = std::stoi(t[1][table_column(t, "start_row")]);
+      v.replay = replay_parameters(e->request.values, j.planner, v);
     }
     out.push_back(std::move(v));
   }

@@ -29,6 +29,7 @@ struct ExperimentInfo {
 
 // One job as the runs table lists it, with what a session needs to replay it.
 struct ExperimentJob {
+  std::int64_t experiment = 0;
   std::size_t index = 0;
   std::int64_t map_id = 0;
   std::string map, planner;
@@ -37,6 +38,12 @@ struct ExperimentJob {
   std::uint64_t seed = 0;      // known once done
   int start_col = 0, start_row = 0;
   int steps = 0;               // the longest length
+  // Once done: the session parameters that run this job again (POST
+  // /api/sessions with its map_id): the experiment's run parameters, this job's
+  // planner and its parameters, seed, start and the longest length, as fast as
+  // the workers allow. Its final Z_p's agreement with the truth is the job's at
+  // that length; Z_b is the session's own (its seed), so the batch columns differ.
+  params::Values replay;
 };
 
 // Watchers of experiments (the streams); called from workers and request threads.

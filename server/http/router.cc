@@ -107,7 +107,8 @@ Response service_problem(const ServiceError& e, unsigned version) {
     case Kind::kBusy: status = http::status::service_unavailable; break;
     case Kind::kUnsupportedMedia: status = http::status::unsupported_media_type; break;
     case Kind::kTooLarge: status = http::status::payload_too_large; break;
-    case Kind::kStorageFull: status = http::status::insufficient_storage; break;
+    case Kind::kStorageFull:
+    case Kind::kStoredLimit: status = http::status::insufficient_storage; break;
     case Kind::kUnavailable: status = http::status::service_unavailable; break;
     case Kind::kInternal: break;
   }

@@ -25,7 +25,7 @@ constexpr std::size_t kReplayedLiveSteps = 5000;
 
 Session::Session(std::int64_t id, const SessionRequest& request, RunSettings settings,
                  std::shared_ptr<const CellWords> words, SessionContext& context, SessionTimes times)
-    : id_(id), map_id_(request.map_id), settings_(std::move(settings)), words_(std::move(words)), context_(context),
+    : id_(id), map_id_(request.map_id), experiment_(request.experiment), settings_(std::move(settings)), words_(std::move(words)), context_(context),
       strand_(boost::asio::make_strand(context.workers.get_executor())), timer_(strand_),
       run_(std::make_unique<Exploration>(words_, settings_.exploration)), early_(settings_, words_, context),
       started_at_(utc_now()), times_(std::move(times)), period_(settings_.exploration.period) {
@@ -378,6 +378,7 @@ SessionInfo Session::info_locked(bool with_last_step) const {
   SessionInfo i;
   i.id = id_;
   i.map_id = map_id_;
+  i.experiment = experiment_;
   i.state = state_;
   i.actions = allowed_actions(state_);
   i.error = error_;

@@ -30,6 +30,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::int64_t id() const { return id_; }
   std::int64_t map_id() const { return map_id_; }
   const std::string& planner() const { return settings_.exploration.planner; }
+  std::optional<std::int64_t> experiment() const { return experiment_; }
   SessionState state() const;
 
   // A client's action: the state it leads to, or ServiceError (kConflict) naming what is possible now.
@@ -67,6 +68,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::filesystem::path results_dir() const;
 
   const std::int64_t id_, map_id_;
+  const std::optional<std::int64_t> experiment_;  // whose job it replays
   const RunSettings settings_;
   const std::shared_ptr<const CellWords> words_;
   SessionContext& context_;

@@ -17,7 +17,13 @@ params::Table make_table() {
   autostart.type = params::Type::kFlag;
   autostart.default_value = true;
   autostart.help = "start stepping at once (false: the session waits in state created for a start)";
-  return params::Table("session", {map_id, autostart}).with(run_parameters(), "session");
+  params::Spec experiment;
+  experiment.name = "experiment";
+  experiment.type = params::Type::kInteger;
+  experiment.min = 1;
+  experiment.help = "the experiment whose job this session runs again (as its jobs' replay says); "
+                    "GET /api/sessions?experiment= lists them";
+  return params::Table("session", {map_id, autostart, experiment}).with(run_parameters(), "session");
 }
 
 }  // namespace
@@ -36,6 +42,7 @@ SessionRequest parse_session_request(const params::RawValue& given) {
   }
   r.map_id = r.values.integer("map_id");
   r.autostart = r.values.flag("autostart");
+  if (r.values.has("experiment")) r.experiment = r.values.integer("experiment");
   return r;
 }
 

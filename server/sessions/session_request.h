@@ -16,7 +16,8 @@ const params::Table& session_parameters();
 struct SessionRequest {
   std::int64_t map_id = 0;
   bool autostart = true;
-  params::Values values;  // every parameter, checked, defaults filled (map_id and autostart included)
+  std::optional<std::int64_t> experiment;  // the experiment it replays a job of, if any
+  params::Values values;  // every parameter, checked, defaults filled (map_id, autostart, experiment included)
   int cell_px() const { return requested_cell_px(values); }
 };
 

@@ -25,6 +25,7 @@ RunSettings settings_of(const SessionRequest& request, const CellGrid& grid) {
   params::Values run = request.values;
   run.erase("map_id");
   run.erase("autostart");
+  run.erase("experiment");
   try {
     return run_settings(run, grid);
   } catch (const params::ParamError& e) {
@@ -78,7 +79,7 @@ SessionInfo SessionService::create(const SessionRequest& request) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (shut_down_) throw ServiceError(ServiceError::Kind::kUnavailable, "Shutting down", "the server is stopping");
     if (sessions_.size() >= options_.max_stored_sessions)
-      throw ServiceError(ServiceError::Kind::kStorageFull, "Too many stored sessions",
+      throw ServiceError(ServiceError::Kind::kStoredLimit, "Too many stored sessions",
                          "the server keeps at most " + std::to_string(options_.max_stored_sessions) +
                              " sessions, ended ones included (--max-stored-sessions): delete some (their results "
                              "first, as one archive: GET /api/sessions/{id}/results.zip)");
@@ -135,7 +136,7 @@ SessionPage SessionService::page(const SessionFilter& f) const {
     for (auto it = sessions_.upper_bound(f.after); it != sessions_.end(); ++it) {
       const Session& s = *it->second;
       if ((f.map_id && s.map_id() != *f.map_id) || (f.planner && s.planner() != *f.planner) ||
-          (f.state && s.state() != *f.state))
+          (f.state && s.state() != *f.state) || (f.experiment && s.experiment() != *f.experiment))
         continue;
       if (chosen.size() == f.limit) {  // one more matches: there is a next page
         out.next_after = chosen.back()->id();

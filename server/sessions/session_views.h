@@ -42,6 +42,7 @@ struct SeenCell {
 
 struct SessionInfo {
   std::int64_t id = 0, map_id = 0;
+  std::optional<std::int64_t> experiment;  // the experiment whose job it replays
   SessionState state = SessionState::kCreated;
   std::vector<SessionAction> actions;  // allowed now
   std::string error;                   // why it failed
@@ -63,6 +64,7 @@ struct SessionFilter {
   std::optional<std::int64_t> map_id;
   std::optional<SessionState> state;
   std::optional<std::string> planner;
+  std::optional<std::int64_t> experiment;
   std::int64_t after = 0;  // only ids above this: the previous page's cursor
   std::size_t limit = 100;
   bool with_last_step = false;

@@ -106,6 +106,10 @@ nlohmann::json jobs_json(const std::vector<ExperimentJob>& jobs) {
       job["seed"] = j.seed;
       job["seed_text"] = std::to_string(j.seed);  // exact for clients whose numbers are doubles
       job["start"] = {j.start_col, j.start_row};
+      nlohmann::json replay = json::values_json(j.replay);
+      replay["map_id"] = j.map_id;
+      replay["experiment"] = j.experiment;
+      job["replay"] = std::move(replay);
     }
     out.push_back(std::move(job));
   }

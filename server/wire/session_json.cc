@@ -46,9 +46,11 @@ nlohmann::json session_json(const SessionInfo& i, bool with_last_step) {
   params::Values run = i.parameters;
   run.erase("map_id");
   run.erase("autostart");
+  run.erase("experiment");
   const std::string self = "/api/sessions/" + std::to_string(i.id);
   nlohmann::json j = {{"id", i.id},
                       {"map_id", i.map_id},
+                      {"experiment", i.experiment ? nlohmann::json(*i.experiment) : nlohmann::json(nullptr)},
                       {"state", to_string(i.state)},
                       {"actions", actions},
                       {"error", i.error},

@@ -250,7 +250,8 @@ try:
     call("GET", "/api/sessions/999", "/api/sessions/{id}", expect=404)
     for q in ("", "?include=last_step", "?limit=1", f"?map_id={m}&state=finished&planner=topic-perplexity"):
         get_json("/api/sessions" + q, "/api/sessions")
-    call("GET", "/api/sessions?experiment=1", "/api/sessions", expect=400)
+    get_json("/api/sessions?experiment=1", "/api/sessions")
+    call("GET", "/api/sessions?experiment=0", "/api/sessions", expect=400)
     get_json(mp + "/comparison", "/api/maps/{id}/comparison")
     call("GET", "/api/maps/999/comparison", "/api/maps/{id}/comparison", expect=404)
     status, body = upgrade(sp + "/stream", origin="http://elsewhere.example")

@@ -122,6 +122,46 @@ TEST_F(ExperimentTest, RunsEveryJobAtEveryLengthWithTablesAndPlots) {
   EXPECT_EQ(jobs[0]["seed"], jobs[2]["seed"]);
 }
 
+TEST_F(ExperimentTest, EveryJobRunsAgainAsASessionThatAgreesWithTheTruthAsTheJobDid) {
+  open();
+  nlohmann::json body = spec(1);
+  body["planners"] = {"topic-perplexity", "word-surprise:gamma=2"};
+  body["seed"] = 9007199254740991LL;  // the largest: every restart's seed must still be a session's
+  const int id = create(body)["id"];
+  ASSERT_EQ(wait_finished(id)["state"], "finished");
+  const auto runs = body_json(call(verb::get, "/api/experiments/" + std::to_string(id) + "/runs"))["rows"];
+  const auto jobs = body_json(call(verb::get, "/api/experiments/" + std::to_string(id) + "/jobs"))["jobs"];
+  ASSERT_EQ(jobs.size(), 2u);
+  for (const auto& job : jobs) {
+    const auto& replay = job["replay"];
+    EXPECT_EQ(replay["seed"], job["seed"]);
+    EXPECT_EQ(replay["start"], job["start"]);
+    EXPECT_EQ(replay["steps"], 6);
+    const Response created = call(verb::post, "/api/sessions", replay.dump());
+    ASSERT_EQ(created.result(), status::created) << created.body() << "\n" << replay.dump();
+    const std::string session = "/api/sessions/" + std::to_string(body_json(created)["id"].get<int>());
+    for (int i = 0; i < 12000 && !body_json(call(verb::get, session))["results_ready"].get<bool>(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(body_json(call(verb::get, session))["experiment"], id);
+    const auto summary = body_json(call(verb::get, session + "/results/summary.json"));
+    EXPECT_EQ(summary["parameters"]["planner"], replay["planner"]);
+    // The job's row at its longest length (the table lists a job's lengths in order).
+    const auto row = std::find_if(runs.begin(), runs.end(), [&](const auto& r) {
+      return r["job"] == job["index"] && r["length"] == 6;
+    });
+    ASSERT_NE(row, runs.end());
+    EXPECT_NEAR(summary["vs_truth"]["words"]["mi_bits"].get<double>(), (*row)["mi_truth_words"].get<double>(), 1e-6)
+        << job["planner"];
+    EXPECT_EQ(summary["distinct_cells"], (*row)["distinct_cells"]) << job["planner"];
+  }
+  // The experiment filter lists the replays, and nothing else.
+  call(verb::post, "/api/sessions", nlohmann::json{{"map_id", map_id_}, {"steps", 2}, {"K", 3}}.dump());
+  const auto listed = body_json(call(verb::get, "/api/sessions?experiment=" + std::to_string(id)))["sessions"];
+  EXPECT_EQ(listed.size(), 2u);
+  EXPECT_EQ(body_json(call(verb::get, "/api/sessions?experiment=" + std::to_string(id + 1)))["sessions"].size(), 0u);
+  EXPECT_EQ(call(verb::get, "/api/sessions?experiment=x").result(), status::bad_request);
+}
+
 TEST_F(ExperimentTest, ResumesAfterARestartKeepingFinishedJobsAndEndsWithTheSameTable) {
   open();
   nlohmann::json body = spec(6);

@@ -101,8 +101,12 @@ TEST_F(SessionLimitsTest, FinishedSessionsCostStorageNotASlot) {
   // Before: a finished session still held its slot.
   ASSERT_EQ(act(a, "stop").result(), http::status::accepted);
   create({{"autostart", false}});  // a third, stored beside the finished one
+  ::testing::internal::CaptureStderr();
   const Response full = call(http::verb::post, "/api/sessions", nlohmann::json{{"map_id", map_id_}}.dump());
+  const std::string logged = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(full.result(), http::status::insufficient_storage);
+  // The server's own limit, not a disk fault: nothing for the operator's error log.
+  EXPECT_EQ(logged.find("error store"), std::string::npos) << logged;
   EXPECT_NE(body_json(full)["detail"].get<std::string>().find("results.zip"), std::string::npos);
 }
 
@@ -148,7 +152,7 @@ TEST_F(SessionApiTest, ListingsFilterPageAndStayCompact) {
   EXPECT_EQ(std::set<int>(seen.begin(), seen.end()).size(), 6u);
   // What is not a filter, or not a valid one, is refused by name.
   for (const auto& [query, field] : std::vector<std::pair<std::string, std::string>>{
-           {"?experiment=1", "experiment"}, {"?state=done", "state"}, {"?planner=greedy", "planner"},
+           {"?experiment=0", "experiment"}, {"?colour=red", "colour"}, {"?state=done", "state"}, {"?planner=greedy", "planner"},
            {"?limit=0", "limit"}, {"?limit=5000", "limit"}, {"?cursor=x", "cursor"}, {"?include=path", "include"}}) {
     const Response r = call(http::verb::get, "/api/sessions" + query);
     EXPECT_EQ(r.result(), http::status::bad_request) << query;

@@ -69,6 +69,13 @@ test('an experiment starts from the form and its live page fills in until it has
   await page.click('summary:has-text("Jobs")');
   await page.waitForSelector('details[open] td:has-text("topic-perplexity")');
   await screenshot(page, 'e02-experiment');
+  // A finished job replays as a session, on the session's own page.
+  await page.click('details[open] button:has-text("Replay") >> nth=0');
+  await page.waitForURL(/#\/sessions\/\d+$/);
+  const replayed = Number(page.url().match(/(\d+)$/)[1]);
+  const session = await (await fetch(`${server.base}/api/sessions/${replayed}`)).json();
+  assert.equal(session.params.steps, 6);
+  assert.equal(session.params.period_ms, 200);
   await page.click('a:has-text("Experiments") >> nth=0');
   await page.waitForSelector(`a[href="#/experiments/${id}"]`);
 }));

@@ -109,17 +109,28 @@ export function mountExperiment(main, idText) {
     if (jobs.open) loadJobs();
   }
 
+  // At the paper's pace, to be watched: the path does not depend on it (budget mode).
+  async function replay(job) {
+    try {
+      const s = await API.createSession({...job.replay, period_ms: 200});
+      location.hash = `#/sessions/${s.id}`;
+    } catch (e) {
+      alertError('Replay failed', e.message);
+    }
+  }
+
   async function loadJobs() {
     try {
       const {jobs: list} = await API.experimentJobs(id);
       fill(jobsBox, h('p', {class: 'muted'}, 'Each job is one run to the longest length. Restart r starts every planner at the same cell with the same seed. ',
-        'A replay as a session is not offered: sweep seeds are 64-bit, sessions take seeds up to 2^53 − 1.'),
+        'Replay runs a finished job again as a session you can watch: the same path and the same agreement with the truth at its last step.'),
       h('div', {class: 'table-wrap'}, h('table', {class: 'results-table'},
-        h('thead', {}, h('tr', {}, ['job', 'map', 'planner', 'restart', 'start', 'seed', 'done'].map(t => h('th', {scope: 'col'}, t)))),
+        h('thead', {}, h('tr', {}, ['job', 'map', 'planner', 'restart', 'start', 'seed', 'done', ''].map(t => h('th', {scope: 'col'}, t)))),
         h('tbody', {}, list.map(j => h('tr', {},
           h('td', {class: 'num'}, j.index), h('td', {}, j.map), h('td', {}, j.planner), h('td', {class: 'num'}, j.restart),
           h('td', {}, j.start ? `(${j.start[0]}, ${j.start[1]})` : '–'), h('td', {}, j.done ? j.seed_text : '–'),
-          h('td', {}, j.done ? 'yes' : 'no')))))));
+          h('td', {}, j.done ? 'yes' : 'no'),
+          h('td', {}, j.replay ? h('button', {class: 'link', onclick: () => replay(j)}, 'Replay') : null)))))));
     } catch (e) {
       fill(jobsBox, h('p', {class: 'muted'}, e.message));
     }
