@@ -1,0 +1,3 @@
+"""The client's own version (pyproject.toml reads it from here)."""
+
+__version__ = "0.2.0"
