@@ -10,8 +10,9 @@ failed. On the way the iterator
   :class:`~curio_client.frames.Reconnecting`; every connection starts with
   the server's hello, so nothing is missed, only summarised;
 * resyncs: a ``dropped`` notice (this viewer fell behind) or a step that skips
-  ahead asks the server for a fresh snapshot; steps already in a snapshot are
-  not yielded twice, and steps after a gap wait for the snapshot;
+  ahead asks the server for a fresh snapshot, again each second until it
+  comes; steps already in a snapshot are not yielded twice, and steps after a
+  gap wait for the snapshot;
 * ends quietly when the session or experiment was deleted (the reconnect
   finds it gone), and raises a :class:`~curio_client.errors.Problem` when
   the first connection is refused (an unknown id, a missing token).
@@ -34,6 +35,10 @@ from .websocket_link import LinkClosed, LinkRefused, WebSocketLink
 F = TypeVar("F")
 _RESYNC = json.dumps({"type": "resync"})
 _NORMAL_CLOSE = 1000
+#: A snapshot asked for and not come within this long is asked for again: the
+#: server's queue drops the oldest frames, a hello too, and it refuses more than
+#: two resyncs a second (saying, wrongly then, that the last one is on its way).
+RESYNC_RETRY_S = 1.0
 #: An experiment's watch ends in these states (it can be resumed, and watched again).
 EXPERIMENT_END_STATES = ("finished", "cancelled", "failed")
 
@@ -54,6 +59,7 @@ class _Stream(Generic[F]):
         self._frames: Deque[F] = deque()
         self._done = False
         self._resync_pending = False
+        self._resync_sent_at = 0.0
         self._attempt = 0
         self._lost_at: Optional[float] = None
         self._open_at = 0.0
@@ -97,10 +103,14 @@ class _Stream(Generic[F]):
         return self._done and not self._frames
 
     def resync(self) -> None:
-        """Asks the server for a fresh snapshot (a hello), once until it comes."""
-        if self.link is not None and not self._resync_pending:
-            self._resync_pending = True
-            self.link.send(_RESYNC)
+        """Asks the server for a fresh snapshot (a hello): once until it comes,
+        or again after :data:`RESYNC_RETRY_S` without it."""
+        now = time.monotonic()
+        if self.link is None or self._resync_pending and now - self._resync_sent_at < RESYNC_RETRY_S:
+            return
+        self._resync_pending = True
+        self._resync_sent_at = now
+        self.link.send(_RESYNC)
 
     def close(self) -> None:
         """Closes the connection; the iteration ends."""
@@ -192,6 +202,8 @@ class _Stream(Generic[F]):
 
     # -- frames -----------------------------------------------------------------
     def _receive(self, message: Union[str, bytes]) -> None:
+        if self._resync_pending and time.monotonic() - self._resync_sent_at >= RESYNC_RETRY_S:
+            self.resync()  # the snapshot asked for is overdue: it was dropped, or the ask refused
         if isinstance(message, bytes):
             self._on_grid(decode_label_grid(message))
             return

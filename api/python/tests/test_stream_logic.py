@@ -162,3 +162,28 @@ def test_a_stream_whose_session_was_deleted_ends_quietly_after_the_reconnect_fin
         assert stream.ended
     finally:
         server.stop()
+
+
+def test_a_snapshot_that_never_comes_is_asked_for_again() -> None:
+    server: ScriptedServer
+
+    async def only(ws: Any) -> None:
+        for message in (hello(0), step(0), step(2)):
+            await ws.send(message)
+        await server.expect_resync(ws)  # the gap; its snapshot is "lost"
+        await asyncio.sleep(1.2)
+        await ws.send(step(3))          # a frame after the retry time: the client asks again
+        await server.expect_resync(ws)
+        for message in (hello(4), step(4),
+                        json.dumps({"type": "goodbye", "session": 1, "reason": "the session has ended"})):
+            await ws.send(message)
+        await ws.close(1000)
+
+    server = ScriptedServer([only])
+    try:
+        with Client(f"http://127.0.0.1:{server.port}").sessions.watch(1) as stream:
+            seen = [describe(f) for f in stream]
+        assert seen == ["hello 0", "step 0", "hello 4", "step 4", "goodbye the session has ended"]
+        assert len(server.received) == 2
+    finally:
+        server.stop()
