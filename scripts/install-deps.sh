@@ -26,8 +26,12 @@ done
 if [ $test = 1 ]; then
   # clang with its sanitizer and libFuzzer runtimes (scripts/sanitize.sh), the
   # symbolizer for readable reports; jq for scripts/faults/, which drives the server's binary.
-  # python3-jsonschema and python3-yaml check live responses against api/openapi.yaml.
-  packages+=(chromium clang libclang-rt-14-dev llvm-14 jq python3-jsonschema python3-yaml)
+  # python3-jsonschema and python3-yaml check live responses against api/openapi.yaml;
+  # python3-pytest runs the Python client's tests (api/python/), which speaks HTTP and
+  # WebSocket through python3-requests and python3-websockets and is pip-installed by one
+  # of them (python3-pip, python3-setuptools: offline, --no-build-isolation).
+  packages+=(chromium clang libclang-rt-14-dev llvm-14 jq python3-jsonschema python3-yaml
+    python3-pytest python3-requests python3-websockets python3-pip python3-setuptools)
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
 fi

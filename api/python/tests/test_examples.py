@@ -4,13 +4,12 @@ pip installs it."""
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
-
-import pytest
 
 from conftest import TOKEN
 from live_server import LiveServer, MapFiles
@@ -66,9 +65,8 @@ def test_batch_upload_uploads_a_folder_with_labels_once(server: LiveServer, clie
         client.maps.delete(client.maps.find(name))  # type: ignore[arg-type]
 
 
-@pytest.mark.skipif(shutil.which("pip3") is None and not (Path(sys.executable).parent / "pip3").exists(),
-                    reason="pip is not installed (python3-pip)")
 def test_the_package_installs_with_pip_and_imports_outside_the_tree(tmp_path: Path) -> None:
+    assert importlib.util.find_spec("pip"), "pip is needed: python3-pip (scripts/install-deps.sh --test)"
     source = tmp_path / "src"
     shutil.copytree(PACKAGE, source, ignore=shutil.ignore_patterns("tests", "__pycache__", "*.egg-info", "build"))
     target = tmp_path / "site"
