@@ -4,11 +4,11 @@ path lengths × restarts on one or more maps, run by the server's sweep engine
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
 
 from .errors import RunFailed
+from .files import PathLike, save
 from .progress import ProgressArg, progress_bar
 from .records import Experiment, Ref, id_of
 from .stream import EXPERIMENT_END_STATES, ExperimentStream
@@ -25,7 +25,6 @@ PAPER_RESTARTS = 20
 #: A finished experiment's files (``/results/{file}``); the plots need values to draw.
 RESULT_FILES = ("runs.csv", "runs.json", "aggregate.csv", "mi_vs_truth.png", "mi_vs_truth.svg",
                 "mi_vs_batch.png", "mi_vs_batch.svg")
-PathLike = Union[str, "os.PathLike[str]"]
 Planner = Union[str, Dict[str, Any]]
 
 
@@ -169,8 +168,5 @@ class Experiments:
 
     def download(self, experiment: Ref, name: str, to: PathLike) -> Path:
         """Writes one result file to *to* (a folder: the file keeps its name)."""
-        path = Path(to)
-        if path.is_dir():
-            path = path / name
-        path.write_bytes(self.result_file(experiment, name))
-        return path
+        response = self._t.request("GET", f"/api/experiments/{id_of(experiment)}/results/{name}", stream=True)
+        return save(response, to, name)

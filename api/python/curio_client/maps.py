@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import IO, Any, Callable, List, Optional, Union
 
 from .errors import RunFailed
+from .files import PathLike, save
 from .progress import ProgressArg, progress_bar
 from .records import Map, Ref, id_of
 from .transport import Body, Transport
@@ -122,11 +123,15 @@ class Maps:
             raise ValueError(f"which is one of {', '.join(PICTURES)}, not {which!r}")
         return self._t.request("GET", f"/api/maps/{id_of(map)}/{which}").content
 
-    def download(self, map: Ref, which: str, to: Union[str, "os.PathLike[str]"]) -> Path:
-        """Writes :meth:`picture` to *to* and returns its path."""
-        path = Path(to)
-        path.write_bytes(self.picture(map, which))
-        return path
+    def download(self, map: Ref, which: str, to: PathLike) -> Path:
+        """Writes :meth:`picture` to *to* (a folder: ``map-{id}-{which}.png`` or
+        ``.jpg`` or ``.tif`` in it) and returns its path."""
+        if which not in PICTURES:
+            raise ValueError(f"which is one of {', '.join(PICTURES)}, not {which!r}")
+        response = self._t.request("GET", f"/api/maps/{id_of(map)}/{which}", stream=True)
+        kind = response.headers.get("Content-Type", "").split(";")[0].strip()
+        extension = next((e for e, t in _TYPES.items() if t == kind), "")
+        return save(response, to, f"map-{id_of(map)}-{which}{extension}")
 
     def comparison(self, map: Ref) -> dict:
         """Every session on the map with its state and, when finished, its MI/NMI figures."""

@@ -3,11 +3,11 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Any, Dict, Iterator, List, Optional, Union
 
 from .errors import RunFailed
+from .files import PathLike, save
 from .progress import ProgressArg, progress_bar
 from .records import SESSION_END_STATES, Ref, Session, id_of
 from .stream import SessionStream
@@ -18,7 +18,6 @@ from .waiting import wait_until
 #: only when the map has labels.
 RESULT_FILES = ("summary.json", "path.csv", "labelling.png", "path.png", "truth.png", "model.curio")
 ACTIONS = ("start", "pause", "resume", "step", "stop")
-PathLike = Union[str, "os.PathLike[str]"]
 
 
 class Sessions:
@@ -166,11 +165,7 @@ class Sessions:
 
     def download(self, session: Ref, name: str, to: PathLike) -> Path:
         """Writes one result file to *to* (a folder: the file keeps its name)."""
-        path = Path(to)
-        if path.is_dir():
-            path = path / name
-        path.write_bytes(self.result_file(session, name))
-        return path
+        return save(self._t.request("GET", f"/api/sessions/{id_of(session)}/results/{name}", stream=True), to, name)
 
     def results_zip(self, session: Ref, to: Optional[PathLike] = None) -> Union[bytes, Path]:
         """Every result file in one ZIP (under ``session-{id}/``): its bytes, or
@@ -178,13 +173,7 @@ class Sessions:
         response = self._t.request("GET", f"/api/sessions/{id_of(session)}/results.zip", stream=to is not None)
         if to is None:
             return response.content
-        path = Path(to)
-        if path.is_dir():
-            path = path / f"session-{id_of(session)}-results.zip"
-        with open(path, "wb") as out:
-            for chunk in response.iter_content(1 << 16):
-                out.write(chunk)
-        return path
+        return save(response, to, f"session-{id_of(session)}-results.zip")
 
     def watch(self, session: Ref, **options: Any) -> SessionStream:
         """The session's stream: an iterator of typed frames

@@ -18,7 +18,7 @@ from curio_client.sessions import RESULT_FILES
 
 
 def test_a_created_session_steps_starts_pauses_resumes_and_stops(client: Client, ready_map: Map) -> None:
-    s = client.sessions.create(ready_map, autostart=False, **{**QUICK, "steps": 400, "period_ms": 50})
+    s = client.sessions.create(ready_map, autostart=False, **{**QUICK, "steps": 100000, "period_ms": 50})
     assert s.state == "created" and set(s["actions"]) == {"start", "step", "stop"}
     with pytest.raises(Conflict) as refused:
         s.resume()
@@ -30,10 +30,12 @@ def test_a_created_session_steps_starts_pauses_resumes_and_stops(client: Client,
     assert s.resume().state == "running"
     changed = client.sessions.set_period(s, 0)
     assert changed["params"]["period_ms"] == 0
+    while s.refresh().steps_done == 0:  # a stop before any step has no results to compute
+        time.sleep(0.02)
     stopped = s.stop()
     assert stopped.state == "finished" and stopped["finished_at"]
     done = s.wait(timeout_s=60)
-    assert done.results_ready and 1 <= done.steps_done < 400
+    assert done.results_ready and 1 <= done.steps_done < 100000
     s.delete()
     with pytest.raises(NotFound):
         s.refresh()
