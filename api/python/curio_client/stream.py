@@ -2,8 +2,9 @@
 
 ``for frame in client.sessions.watch(7): ...`` yields :mod:`~curio_client.frames`
 values until the stream ends: a session's after its results (the server's
-normal close), an experiment's once it has finished, been cancelled or
-failed. On the way the iterator
+normal close) or, when none will come (stopped before its first step, or
+failed), after its last state change; an experiment's once it has finished,
+been cancelled or failed. On the way the iterator
 
 * reconnects after a lost connection or a server restart, with backoff
   (0.25 s doubling to 3 s, for at most ``reconnect_for_s``), yielding
@@ -27,7 +28,7 @@ from typing import Deque, Generic, Iterator, Optional, TypeVar, Union
 
 from .errors import NotFound, Problem, ServerUnreachable, StreamError
 from .frames import (Dropped, ExperimentFrame, ExperimentUpdate, Goodbye, Hello, Reconnecting, SessionFrame,
-                     Step, parse_experiment_frame, parse_session_frame)
+                     StateChange, Step, parse_experiment_frame, parse_session_frame)
 from .label_grid import LabelGrid, decode_label_grid
 from .transport import Transport
 from .websocket_link import LinkClosed, LinkRefused, WebSocketLink
@@ -58,6 +59,7 @@ class _Stream(Generic[F]):
         self.dropped = 0              # frames the server dropped for this viewer, in all
         self._frames: Deque[F] = deque()
         self._done = False
+        self._closed = False
         self._resync_pending = False
         self._resync_sent_at = 0.0
         self._attempt = 0
@@ -79,6 +81,8 @@ class _Stream(Generic[F]):
         *timeout_s*) when no frame came in time; check :attr:`ended` to tell."""
         deadline = None if timeout_s is None else time.monotonic() + timeout_s
         while True:
+            if self._closed:
+                return None
             if self._frames:
                 return self._frames.popleft()
             if self._done:
@@ -99,7 +103,8 @@ class _Stream(Generic[F]):
 
     @property
     def ended(self) -> bool:
-        """True once the stream has ended and every frame was taken."""
+        """True once the stream has come to its end (not merely been closed)
+        and every frame was taken."""
         return self._done and not self._frames
 
     def resync(self) -> None:
@@ -113,8 +118,9 @@ class _Stream(Generic[F]):
         self.link.send(_RESYNC)
 
     def close(self) -> None:
-        """Closes the connection; the iteration ends."""
-        self._done = True
+        """Closes the connection; the iteration ends (:attr:`ended` stays as it was:
+        it says whether the stream itself came to its end)."""
+        self._closed = True
         self._frames.clear()
         if self.link is not None:
             self.link.close()
@@ -219,6 +225,13 @@ class _Stream(Generic[F]):
     def _on_message(self, message: dict) -> None:
         raise NotImplementedError
 
+    def _finish(self) -> None:
+        """Ends the stream here: the frames taken so far are still yielded."""
+        self._done = True
+        if self.link is not None:
+            self.link.close()
+            self.link = None
+
     def _on_dropped(self, frame: Dropped) -> None:
         self.dropped += frame.count
         self._frames.append(frame)  # type: ignore[arg-type]
@@ -258,6 +271,11 @@ class SessionStream(_Stream[SessionFrame]):
             self._on_dropped(frame)
             return
         self._frames.append(frame)
+        if isinstance(frame, StateChange) and (frame.state == "failed" or
+                                               frame.state == "finished" and self.steps_seen == 0):
+            # No results will follow (none are computed without steps or after a
+            # failure), and the server leaves such a stream open: it ends here.
+            self._finish()
 
 
 class ExperimentStream(_Stream[ExperimentFrame]):
@@ -289,9 +307,3 @@ class ExperimentStream(_Stream[ExperimentFrame]):
                 self._finish()
         elif isinstance(frame, Goodbye):
             pass  # the close that follows says whether to reconnect
-
-    def _finish(self) -> None:
-        self._done = True
-        if self.link is not None:
-            self.link.close()
-            self.link = None

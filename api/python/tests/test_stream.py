@@ -54,6 +54,22 @@ def test_joining_an_ended_session_gives_its_hello_grid_results_and_the_end(clien
     assert frames[1].visited_count == len({tuple(c) for c in session.results()["path"]})
 
 
+def test_a_session_stopped_before_its_first_step_ends_its_stream(client: Client, ready_map: Map) -> None:
+    # No results are computed without steps; the server sends the state and then
+    # leaves a live viewer's stream open (a viewer joining later gets its close).
+    session = client.sessions.create(ready_map, autostart=False, **QUICK)
+    with session.watch() as stream:
+        assert isinstance(stream.poll(10), Hello)
+        session.stop()
+        frames = [stream.poll(10), stream.poll(10)]
+        assert stream.ended  # not only out of time
+    assert isinstance(frames[0], StateChange) and frames[0].state == "finished"
+    assert frames[1] is None
+    with session.watch() as late:
+        assert [type(f).__name__ for f in late] == ["Hello", "Goodbye"]
+    session.delete()
+
+
 def test_resync_answers_with_a_fresh_hello(client: Client, ready_map: Map) -> None:
     session = client.sessions.create(ready_map, autostart=False, **QUICK)
     session.step()
