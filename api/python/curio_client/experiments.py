@@ -20,7 +20,7 @@ from .waiting import wait_until
 PAPER_PLANNERS = ("random-walk", "stochastic-coverage", "word-perplexity", "topic-perplexity")
 #: The paper's path lengths (§V: up to 320 ≈ 5·sqrt(cells)).
 PAPER_LENGTHS = (20, 40, 80, 160, 320)
-#: The paper's random starts per planner and length.
+#: The paper's random starts per planner and length (also the server's default).
 PAPER_RESTARTS = 20
 #: A finished experiment's files (``/results/{file}``); the plots need values to draw.
 RESULT_FILES = ("runs.csv", "runs.json", "aggregate.csv", "mi_vs_truth.png", "mi_vs_truth.svg",
@@ -38,8 +38,8 @@ class Experiments:
         return Experiment(data, self)
 
     def create(self, maps: Union[Ref, Iterable[Ref]], *, planners: Sequence[Planner] = PAPER_PLANNERS,
-               lengths: Sequence[int] = PAPER_LENGTHS, restarts: int = PAPER_RESTARTS, seed: int = 1,
-               **params: Any) -> Experiment:
+               lengths: Sequence[int] = PAPER_LENGTHS, restarts: Optional[int] = None,
+               seed: Optional[int] = None, **params: Any) -> Experiment:
         """Starts an experiment (queued while another runs).
 
         Args:
@@ -47,8 +47,9 @@ class Experiments:
             planners: names, ``"name:key=value"`` variants, or
                 ``{"planner": name, "planner_params": {...}}``; default the paper's four.
             lengths: path lengths, each run evaluated at every one; default the paper's.
-            restarts: random starts per map × planner (the same start for every planner).
-            seed: the sweep's seed (``curio sweep --seed``).
+            restarts: random starts per map × planner (the same start for every
+                planner); default the server's, the paper's 20 (:data:`PAPER_RESTARTS`).
+            seed: the sweep's seed (``curio sweep --seed``); default the server's, 1.
             **params: shared run parameters (``client.experiment_parameters()``):
                 ``K``, ``alpha``, ``beta``, ``delta``, ``budget``, ``cell_px``...
 
@@ -58,8 +59,12 @@ class Experiments:
             Busy: (503) too many active experiments, after the Retry-After waits.
         """
         refs = [maps] if isinstance(maps, (int, dict)) else list(maps)
-        body = {"map_ids": [id_of(m) for m in refs], "planners": list(planners), "lengths": list(lengths),
-                "restarts": restarts, "seed": seed, **params}
+        body: Dict[str, Any] = {"map_ids": [id_of(m) for m in refs], "planners": list(planners),
+                                "lengths": list(lengths), **params}
+        if restarts is not None:
+            body["restarts"] = restarts
+        if seed is not None:
+            body["seed"] = seed
         return self._experiment(self._t.json("POST", "/api/experiments", json=body))
 
     def run(self, maps: Union[Ref, Iterable[Ref]], *, timeout_s: Optional[float] = None,

@@ -29,15 +29,17 @@ class Sessions:
     def _session(self, data: Any) -> Session:
         return Session(data, self)
 
-    def create(self, map: Ref, *, planner: str = "topic-perplexity", autostart: bool = True,
+    def create(self, map: Ref, *, planner: Optional[str] = None, autostart: Optional[bool] = None,
                **params: Any) -> Session:
         """Creates a session on a ready map and, unless ``autostart=False``, starts it.
 
         Args:
             map: the map (id or record).
             planner: random-walk, stochastic-coverage, word-perplexity,
-                topic-perplexity, lawnmower or word-surprise (``client.planners()``).
+                topic-perplexity, lawnmower or word-surprise (``client.planners()``;
+                default the server's, topic-perplexity).
             autostart: ``False`` leaves it ``created``, to :meth:`start` or :meth:`step`.
+            Anything not given takes the server's default (one place declares them).
             **params: any run parameter of ``client.session_parameters()``:
                 ``steps``, ``K``, ``seed``, ``period_ms`` (0: as fast as the
                 workers allow), ``budget``, ``planner_params={...}``, ``start=[col, row]``...
@@ -48,7 +50,11 @@ class Sessions:
             Busy: (503) too many sessions not yet ended, after the Retry-After waits.
             StorageFull: (507) too many stored sessions.
         """
-        body: Dict[str, Any] = {"map_id": id_of(map), "planner": planner, "autostart": autostart, **params}
+        body: Dict[str, Any] = {"map_id": id_of(map), **params}
+        if planner is not None:
+            body["planner"] = planner
+        if autostart is not None:
+            body["autostart"] = autostart
         return self._session(self._t.json("POST", "/api/sessions", json=body))
 
     def get(self, session: Ref) -> Session:
