@@ -21,6 +21,7 @@ been cancelled or failed. On the way the iterator
 
 from __future__ import annotations
 
+import asyncio
 import json
 import time
 from collections import deque
@@ -153,7 +154,7 @@ class _Stream(Generic[F]):
         except LinkRefused as e:
             self._refused(e)
             return
-        except (OSError, TimeoutError) as e:
+        except (OSError, asyncio.TimeoutError) as e:  # asyncio's is not the builtin before 3.11
             if self.connections == 0:
                 raise ServerUnreachable(f"cannot open {self.transport.websocket_url(self.path)}: {e}") from e
             self._retry_later(f"cannot connect: {e}")
