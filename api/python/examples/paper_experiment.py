@@ -8,7 +8,7 @@ each planner's labelling with the ground truth per path length, mean ± sd
 over the restarts (and NMI beneath). With --out, also saves the runs table,
 the aggregate and the server's Fig. 4 plots.
 
-    examples/paper_experiment.py map.png labels.png                   # the paper's design: hours on 1024²
+    examples/paper_experiment.py map.png labels.png                   # the paper's design: tens of minutes on 1024²
     examples/paper_experiment.py map.png labels.png --lengths 10,20 --restarts 3 --budget 20000   # seconds
 
 The server is --server or $CURIO_SERVER (default http://127.0.0.1:8080), its
