@@ -108,17 +108,18 @@ set_tests_properties(api_contract PROPERTIES TIMEOUT 300)
 # The Python client (api/python/, curio_client) against live servers its tests
 # start themselves, and docs/api.md's curl, Python (and `curio remote`) examples
 # run as written (Debian's python3-pytest, python3-requests, python3-websockets;
-# scripts/install-deps.sh --test). pytest's temporaries go under the build folder.
+# scripts/install-deps.sh --test). pytest keeps its temporaries in the build folder
+# (--basetemp, emptied at each run; pytest makes only its last part).
 set(CURIO_PYTEST_ENV CURIO_SERVER_BIN=$<TARGET_FILE:curio-server> CURIO_BIN=$<TARGET_FILE:curio>
     CURIO_SOURCE_DIR=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1)
 add_test(NAME python_client
   COMMAND ${CMAKE_COMMAND} -E env ${CURIO_PYTEST_ENV} /usr/bin/python3 -m pytest -q -p no:cacheprovider
-          --basetemp=${CMAKE_BINARY_DIR}/pytest/python_client --rootdir=${PROJECT_SOURCE_DIR}/api/python
+          --basetemp=${CMAKE_BINARY_DIR}/pytest-python_client --rootdir=${PROJECT_SOURCE_DIR}/api/python
           ${PROJECT_SOURCE_DIR}/api/python/tests)
 set_tests_properties(python_client PROPERTIES TIMEOUT 300)
 add_test(NAME api_docs_examples
   COMMAND ${CMAKE_COMMAND} -E env ${CURIO_PYTEST_ENV} /usr/bin/python3 -m pytest -q -p no:cacheprovider -rs
-          --basetemp=${CMAKE_BINARY_DIR}/pytest/api_docs_examples --rootdir=${CMAKE_CURRENT_SOURCE_DIR}/api
+          --basetemp=${CMAKE_BINARY_DIR}/pytest-api_docs_examples --rootdir=${CMAKE_CURRENT_SOURCE_DIR}/api
           ${CMAKE_CURRENT_SOURCE_DIR}/api/docs_examples_test.py)
 set_tests_properties(api_docs_examples PROPERTIES TIMEOUT 300)
 
