@@ -27,6 +27,10 @@ void SessionStream::results(std::int64_t session, std::int64_t map_id, const Run
   hub_.close_session(session, "the session has ended", CloseKind::kEnded);
 }
 
+void SessionStream::ended_without_results(std::int64_t session) {
+  hub_.close_session(session, "the session has ended", CloseKind::kEnded);
+}
+
 void SessionStream::gone(std::int64_t session, const std::string& reason) { hub_.close_session(session, reason); }
 
 }  // namespace curio::server

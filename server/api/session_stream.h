@@ -14,6 +14,7 @@ class SessionStream : public SessionEvents {
   void step(std::int64_t session, const CellGrid& grid, const StepView& step, const std::string& label_grid) override;
   void state(std::int64_t session, SessionState state, const std::string& error) override;
   void results(std::int64_t session, std::int64_t map_id, const RunReport* report, const std::string& error) override;
+  void ended_without_results(std::int64_t session) override;
   void gone(std::int64_t session, const std::string& reason) override;
 
  private:

@@ -222,13 +222,20 @@ void Session::take_step(bool scheduled) {
   if (!failure.empty() || finished) publish_state();
   if (!failure.empty()) log_warn("sessions", "session " + std::to_string(id_) + " failed: " + failure);
   if (failure.empty() && finished) compute_results();
+  else if (!failure.empty() && context_.events) context_.events->ended_without_results(id_);
   else if (running) schedule(next);
 }
 
 void Session::compute_results() {
+  bool none_to_compute = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (deleted_ || results_ready_ || steps_done_ == 0 || context_.results_dir.empty() || context_.stopping) return;
+    if (deleted_ || results_ready_ || context_.stopping) return;
+    none_to_compute = steps_done_ == 0 || context_.results_dir.empty();
+  }
+  if (none_to_compute) {
+    if (context_.events) context_.events->ended_without_results(id_);
+    return;
   }
   try {
     const std::size_t taken = run_->records().size();

@@ -20,6 +20,9 @@ class SessionEvents {
   virtual void state(std::int64_t session, SessionState state, const std::string& error) = 0;
   // report is null when the results could not be computed (error says why).
   virtual void results(std::int64_t session, std::int64_t map_id, const RunReport* report, const std::string& error) = 0;
+  // The session has ended and no results will come (stopped before its first
+  // step, failed, or a server without a results folder): what results would end ends here.
+  virtual void ended_without_results(std::int64_t session) = 0;
   // The session is gone (deleted, or the server stops): viewers are told and let go.
   virtual void gone(std::int64_t session, const std::string& reason) = 0;
 };
@@ -37,6 +40,9 @@ class SessionEventsFanout : public SessionEvents {
   }
   void results(std::int64_t s, std::int64_t map, const RunReport* r, const std::string& error) override {
     for (auto* w : watchers_) w->results(s, map, r, error);
+  }
+  void ended_without_results(std::int64_t s) override {
+    for (auto* w : watchers_) w->ended_without_results(s);
   }
   void gone(std::int64_t s, const std::string& reason) override {
     for (auto* w : watchers_) w->gone(s, reason);

@@ -1,11 +1,15 @@
 // A viewer's outgoing frames, bounded in count and in bytes: when either bound
-// would be passed, the oldest frames are dropped and counted, so the viewer can
-// be told how many it missed. A frame larger than the byte bound is still sent,
-// alone. A new snapshot (a hello and the frames that belong to it) replaces one
-// still waiting, so a viewer asking for resyncs faster than it reads holds at
-// most one.
+// would be passed, the oldest live frames are dropped and counted, so the viewer
+// can be told how many it missed. A frame larger than the byte bound is still
+// sent, alone among the live ones. A new snapshot (a hello and the frames that
+// belong to it) replaces one still waiting, so a viewer asking for resyncs
+// faster than it reads holds at most one — and a waiting snapshot is never
+// dropped to make room: it is what a viewer that lost frames is waiting for
+// (dropping it left a slow viewer asking for resyncs it never got). The queue
+// thus holds the bounds' worth of live frames plus at most one snapshot.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <optional>
 
@@ -28,8 +32,11 @@ class FrameQueue {
       : limits_{limits.max_frames < 1 ? 1 : limits.max_frames, limits.max_bytes} {}
   void push(Frame f, FrameRole role = FrameRole::kLive) {
     if (role == FrameRole::kSnapshot) drop_snapshots();
-    while (!frames_.empty() && (frames_.size() + 1 > limits_.max_frames || bytes_ + f->size() > limits_.max_bytes)) {
-      pop_front();
+    while (frames_.size() + 1 > limits_.max_frames || bytes_ + f->size() > limits_.max_bytes) {
+      const auto oldest_live = std::find_if(frames_.begin(), frames_.end(), [](const Entry& e) { return !e.snapshot; });
+      if (oldest_live == frames_.end()) break;
+      bytes_ -= oldest_live->frame->size();
+      frames_.erase(oldest_live);
       ++dropped_;
       ++dropped_total_;
     }

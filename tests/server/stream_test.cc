@@ -47,14 +47,29 @@ TEST(FrameQueue, BoundsBytesAndKeepsOneWaitingSnapshot) {
   }
   EXPECT_EQ(q.size(), 2u);
   EXPECT_EQ(q.dropped_total(), 0u);  // replaced, not lost
-  // Frames beyond the byte bound push out the oldest.
+  // Frames beyond the byte bound push out the oldest live ones.
   for (int i = 0; i < 100; ++i) q.push(frame(100'000));
   EXPECT_LE(q.bytes(), std::size_t{1} << 20);
   EXPECT_GT(q.dropped_total(), 80u);
-  // A frame larger than the bound is still sent, alone.
+  // A frame larger than the bound is still sent, alone among the live ones.
   q.push(frame(3 << 20));
-  EXPECT_EQ(q.size(), 1u);
-  EXPECT_EQ(q.bytes(), std::size_t{3} << 20);
+  EXPECT_EQ(q.size(), 3u);  // the waiting snapshot's two frames and it
+  EXPECT_EQ(q.bytes(), (std::size_t{3} << 20) + 101'000);
+}
+
+TEST(FrameQueue, AWaitingSnapshotIsNeverDroppedForRoom) {
+  // A viewer so slow that its queue holds one frame: its resync's hello and
+  // label grid must still reach it, or it asks again for ever.
+  FrameQueue q(QueueLimits{1});
+  q.push(std::make_shared<const std::string>("live-0"));
+  q.push(std::make_shared<const std::string>("hello"), FrameRole::kSnapshot);
+  q.push(std::make_shared<const std::string>("grid"), FrameRole::kSnapshotPart);
+  for (int i = 1; i <= 10; ++i) q.push(std::make_shared<const std::string>("live-" + std::to_string(i)));
+  EXPECT_NE((**q.pop()).find("\"dropped\",\"count\":10"), std::string::npos);
+  EXPECT_EQ(**q.pop(), "hello");
+  EXPECT_EQ(**q.pop(), "grid");
+  EXPECT_EQ(**q.pop(), "live-10");
+  EXPECT_FALSE(q.pop());
 }
 
 TEST(ViewerMessages, OnlyAResyncIsAcceptedAndEveryOtherShapeIsExplained) {
@@ -334,6 +349,22 @@ TEST_F(StreamTest, AViewerOfAFinishedSessionGetsItsHelloResultsAndANormalClose) 
   EXPECT_EQ(frames[2]["data"]["source"]["session"], id);
   EXPECT_TRUE(frames[2]["data"].contains("vs_batch"));
   EXPECT_EQ(frames[3]["reason"], "the session has ended");
+}
+
+TEST_F(StreamTest, AViewerOfASessionStoppedBeforeItsFirstStepIsClosedNormally) {
+  const int id = create_paused(4);
+  auto live = connect(id);
+  EXPECT_EQ(live->read()["type"], "hello");
+  app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/stop"));
+  // Before: the "finished" state frame, then an open socket for ever (no results come).
+  std::vector<std::string> types;
+  try {
+    for (;;) types.push_back(live->read()["type"]);
+  } catch (const beast::system_error& e) {
+    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
+  }
+  EXPECT_EQ(live->ws.reason().code, websocket::close_code::normal);
+  EXPECT_EQ(types, (std::vector<std::string>{"state", "goodbye"}));
 }
 
 TEST_F(StreamTest, AForeignOriginIsA403ThatSaysWhy) {

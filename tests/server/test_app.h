@@ -32,6 +32,10 @@ class RecordedEvents : public server::SessionEvents {
     std::lock_guard<std::mutex> lock(mutex_);
     results_[s].push_back(r ? "" : error);
   }
+  void ended_without_results(std::int64_t s) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    results_[s].push_back("(none)");
+  }
   void gone(std::int64_t s, const std::string&) override {
     std::lock_guard<std::mutex> lock(mutex_);
     ++gone_[s];
