@@ -91,6 +91,18 @@ test('lost frames ask the server for a fresh snapshot', () => {
   assert.deepEqual(ws.sent, [{type: 'resync'}, {type: 'resync'}]);
 });
 
+test('a snapshot asked for that never comes is asked for again at the next gap, not waited for for ever', () => {
+  new SessionStream(3, {step: () => 'gap'});
+  const ws = FakeSocket.all[0];
+  ws.open();
+  ws.message(frame('step', {step: 5}));
+  ws.message(frame('step', {step: 6}));
+  assert.deepEqual(ws.sent, [{type: 'resync'}]);
+  advance(2500);  // no hello: lost, or refused
+  ws.message(frame('step', {step: 7}));
+  assert.deepEqual(ws.sent, [{type: 'resync'}, {type: 'resync'}]);
+});
+
 test('a session the restored server does not know is given up after repeated refusals', async () => {
   const asked = [];
   globalThis.fetch = async url => {

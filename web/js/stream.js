@@ -8,6 +8,8 @@ import * as API from './api.js';
 import {accessToken} from './api.js';
 import {parseLabelGrid} from './run_state.js';
 
+const RESYNC_WAIT_MS = 2000;  // the server allows 2 resyncs a second after a burst of 4
+
 export class SessionStream {
   // handlers: hello(snapshot), step(step), grid(grid), state(state, {state, error}),
   // results(summary), dropped(count), goodbye(reason), status({connected, attempt, lagMs})
@@ -144,8 +146,13 @@ export class SessionStream {
   }
 
   resync() {
-    if (this.resyncPending || this.ws?.readyState !== WebSocket.OPEN) return;
+    // One snapshot asked for at a time — but not waited for for ever: an
+    // answer that does not come within RESYNC_WAIT_MS (lost, or refused by the
+    // server's resync limit) may be asked for again at the next gap.
+    const waiting = this.resyncPending && performance.now() - this.resyncAskedAt < RESYNC_WAIT_MS;
+    if (waiting || this.ws?.readyState !== WebSocket.OPEN) return;
     this.resyncPending = true;
+    this.resyncAskedAt = performance.now();
     this.ws.send(JSON.stringify({type: 'resync'}));
   }
 
