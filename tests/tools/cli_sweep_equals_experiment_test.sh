@@ -6,28 +6,15 @@ set -euo pipefail
 curio="$1"
 server="$2"
 src="$3"
-out="$(mktemp -d)"
-pid=""
-cleanup() { [ -n "$pid" ] && kill "$pid" 2>/dev/null; rm -rf "$out"; }
-trap cleanup EXIT
-t="$src/var/data/textures"
-[ -f "$t/Plant_leaves.pat" ] || { echo "missing $t: run scripts/fetch-data.sh"; exit 1; }
-export CURIO_CACHE_DIR="$out/cache"
+. "$src/tests/lib/start_server.sh"
 
-"$curio" mosaic --textures "$t/Plant_leaves.pat" "$t/Water_ice.pat" "$t/Stone_granite1.pat" \
-  --cols 16 --rows 16 --cell-px 16 --world-alpha 0.01 --seed 2 --out "$out/m" >/dev/null
+make_mosaic "$out/m"
 "$curio" sweep --map "$out/m/mosaic.png" --labels "$out/m/labels.png" \
   --planners random-walk,word-surprise:momentum=0,topic-perplexity --lengths 3,8 --restarts 2 \
   -K 4 --budget 5000 --seed 5 --threads 2 --out "$out/cli" >/dev/null 2>&1
 
-"$server" --port 0 --data "$out/data" --static "$src/web" --vocab "$src/data/vocab" >"$out/server.log" 2>&1 &
-pid=$!
-for _ in $(seq 200); do grep -q "listening on" "$out/server.log" && break; sleep 0.05; done
-url=$(grep -o 'http://127.0.0.1:[0-9]*' "$out/server.log" | head -1)
-[ -n "$url" ] || { echo "the server did not start"; cat "$out/server.log"; exit 1; }
-curl -sf -X POST --data-binary @"$out/m/mosaic.png" "$url/api/maps?name=mosaic.png" >/dev/null
-curl -sf -X PUT --data-binary @"$out/m/labels.png" "$url/api/maps/1/labels" >/dev/null
-for _ in $(seq 400); do curl -sf "$url/api/maps/1" | grep -q '"status":"ready"' && break; sleep 0.05; done
+start_server
+upload_mosaic "$out/m"
 curl -sf -X POST -H 'Content-Type: application/json' \
   -d '{"map_ids":[1],"planners":["random-walk","word-surprise:momentum=0","topic-perplexity"],"lengths":[3,8],
        "restarts":2,"K":4,"budget":5000,"seed":5}' \
