@@ -32,6 +32,28 @@ params::RawValue raw_value(const nlohmann::json& j) {
   return r;
 }
 
+nlohmann::json raw_json(const params::RawValue& r) {
+  using Kind = params::RawValue::Kind;
+  switch (r.kind) {
+    case Kind::kNull: return nullptr;
+    case Kind::kBool: return r.flag;
+    case Kind::kInteger: return r.integer;
+    case Kind::kNumber: return r.number;
+    case Kind::kText: return r.text;
+    case Kind::kList: {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& item : r.items) list.push_back(raw_json(item));
+      return list;
+    }
+    case Kind::kObject: {
+      nlohmann::json object = nlohmann::json::object();
+      for (const auto& m : r.members) object[m.name] = raw_json(m.value);
+      return object;
+    }
+  }
+  return nullptr;
+}
+
 nlohmann::json value_json(const params::Value& v) {
   if (const auto* i = std::get_if<std::int64_t>(&v)) return *i;
   if (const auto* d = std::get_if<double>(&v)) return *d;

@@ -11,6 +11,9 @@
 namespace curio::json {
 
 params::RawValue raw_value(const nlohmann::json& value);
+// The JSON a RawValue stands for (raw_value's inverse): what a client sends,
+// e.g. `curio remote`'s parameter flags as a request body.
+nlohmann::json raw_json(const params::RawValue& value);
 nlohmann::json value_json(const params::Value& value);
 // {"K": 16, ..., "planner_params": {"min_d2": 0.25}}: dotted names become nested objects.
 nlohmann::json values_json(const params::Values& values);
