@@ -39,6 +39,7 @@ find_package(CLI11 CONFIG QUIET)
 
 add_subdirectory(core)
 add_subdirectory(json)
+add_subdirectory(tools/remote)
 add_subdirectory(tools/curio)
 add_subdirectory(server)
 add_subdirectory(tools/load)
