@@ -33,6 +33,11 @@ curio_test(core_explore_test core/exploration_test.cc core/sweep_test.cc core/pa
 add_test(NAME curio_explore_cli
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/curio_explore_cli_test.sh $<TARGET_FILE:curio> ${PROJECT_SOURCE_DIR})
 
+# `curio remote`'s pure parts and its HTTP client (against a scripted loopback peer).
+curio_test(remote_test tools/remote_url_test.cc tools/remote_problem_test.cc tools/remote_tables_test.cc
+  tools/remote_http_test.cc)
+target_link_libraries(remote_test PRIVATE curio_remote_cli)
+
 function(curio_server_test name)
   curio_test(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE curio_server_lib)
@@ -57,6 +62,13 @@ add_test(NAME cli_equals_server
 add_test(NAME cli_sweep_equals_experiment
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_sweep_equals_experiment_test.sh $<TARGET_FILE:curio>
           $<TARGET_FILE:curio-server> ${PROJECT_SOURCE_DIR})
+
+# `curio remote` against a live server with a token: every subcommand, --json as
+# the server sent it, CSV tables as the server's, and every exit status.
+add_test(NAME curio_remote
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/curio_remote_test.sh $<TARGET_FILE:curio> $<TARGET_FILE:curio-server>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(curio_remote PROPERTIES TIMEOUT 300)
 
 # Faults against the server's binary (scripts/faults/): kill -9 during an
 # upload, an extraction, stepping and results; a full disk; a read-only folder;

@@ -15,6 +15,8 @@ void register_words_command(CLI::App& app);
 void register_explore_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_probe_command(CLI::App& app);
+// `curio remote`: a client of curio-server (tools/curio/remote/, on tools/remote/).
+void register_remote_command(CLI::App& app);
 
 // Flags describing a generated world, shared by the commands that make one.
 void add_world_options(CLI::App& command, WorldParams& params, std::uint64_t& seed);

@@ -1,11 +1,13 @@
-// `curio`: the command line for generating worlds, learning terrain models and
-// (in later subcommands) exploring maps.
+// `curio`: the command line for generating worlds, learning terrain models,
+// exploring maps and running sweeps here, or on a curio-server (`curio remote`).
 #include <cstdio>
 #include <exception>
 
 #include "core/util/allocator_tuning.h"
 #include "tools/curio/commands.h"
+#include "tools/curio/exit_status.h"
 #include "tools/curio/kernel_option.h"
+#include "tools/curio/remote/exit_codes.h"
 
 int main(int argc, char** argv) {
   curio::keep_large_allocations_in_heap();
@@ -20,10 +22,15 @@ int main(int argc, char** argv) {
   curio::cli::register_explore_command(app);
   curio::cli::register_sweep_command(app);
   curio::cli::register_probe_command(app);
+  curio::cli::register_remote_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);
+    // `curio remote` promises one status for every usage error (curio remote --help).
+    return code != 0 && app.get_subcommand("remote")->parsed() ? static_cast<int>(curio::cli::remote::ExitCode::kUsage) : code;
+  } catch (const curio::cli::ExitStatus& e) {
+    return e.code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "curio: error: %s\n", e.what());
     return 1;
