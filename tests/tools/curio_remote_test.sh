@@ -13,6 +13,7 @@ src="$3"
 make_mosaic "$out/m"
 start_server --token s3cret --max-sessions 3 --workers 2
 export CURIO_SERVER="$url" CURIO_TOKEN=s3cret
+py=/usr/bin/python3  # Debian's, as CI runs it
 r() { "$curio" remote "$@"; }
 fail() { echo "FAIL: $*"; [ -f "$out/err" ] && cat "$out/err"; exit 1; }
 # expect STATUS CMD...: runs CMD (stdout to $out/stdout, stderr to $out/err) and checks its exit status.
@@ -23,7 +24,7 @@ expect() {
   [ "$got" = "$want" ] || fail "exit $got, not $want: $*"
 }
 # field EXPR: the value of d<EXPR> of the JSON on stdin.
-field() { python3 -c 'import json, sys; d = json.load(sys.stdin); print(eval("d" + sys.argv[1]))' "$1"; }
+field() { "$py" -c 'import json, sys; d = json.load(sys.stdin); print(eval("d" + sys.argv[1]))' "$1"; }
 has() { grep -qF -- "$1" "$2" || fail "'$1' not in $2: $(head -c 600 "$2")"; }
 # served PATH: what the server answers at PATH, as curio remote prints it (ending in a newline).
 served() { curl -sf "$url$1" | sed -e '$a\'; }
@@ -47,7 +48,7 @@ expect 2 r maps list --csv --json
 expect 2 r experiments table 1 --format xml
 
 # --- unreachable: 3 (a port nothing listens on)
-free_port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+free_port=$("$py" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 expect 3 r --server "http://127.0.0.1:$free_port" health
 has "cannot reach http://127.0.0.1:$free_port" "$out/err"
 
@@ -61,6 +62,10 @@ has "Access token required" "$out/err"
 has "(HTTP 401)" "$out/err"
 [ "$(wc -l <"$out/err")" -eq 1 ] || fail "a problem is one line"
 expect 4 env -u CURIO_TOKEN "$curio" remote maps upload "$out/m/mosaic.png"
+# --token-file: the token from a file (a change with it reaches the route: 404, not 401)
+echo s3cret >"$out/token"
+expect 4 env -u CURIO_TOKEN "$curio" remote --token-file "$out/token" sessions delete 99
+has "(HTTP 404)" "$out/err"
 
 # --- maps: upload (with labels, waiting), list, show
 id=$(r maps upload "$out/m/mosaic.png" --labels "$out/m/labels.png" --wait 2>"$out/err")
@@ -95,13 +100,13 @@ for f in summary.json path.csv labelling.png path.png model.curio truth.png; do
   [ -s "$out/results/$f" ] || fail "results --out lacks $f"
 done
 r sessions results "$s1" --zip "$out/results.zip" 2>/dev/null
-python3 -c 'import sys, zipfile; n = zipfile.ZipFile(sys.argv[1]).namelist(); assert "session-'"$s1"'/summary.json" in n, n' \
+"$py" -c 'import sys, zipfile; n = zipfile.ZipFile(sys.argv[1]).namelist(); assert "session-'"$s1"'/summary.json" in n, n' \
   "$out/results.zip" || fail "results --zip"
 
 # watch --json: the stream's frames, one JSON object per line, from hello to goodbye.
 s2=$(r sessions create --map 1 "${run[@]}" --period-ms 0 2>/dev/null)
 r sessions watch "$s2" --json --quiet >"$out/frames"
-python3 - "$out/frames" <<'PY' || fail "watch --json frames"
+"$py" - "$out/frames" <<'PY' || fail "watch --json frames"
 import json, sys
 frames = [json.loads(line) for line in open(sys.argv[1])]
 types = [f["type"] for f in frames]
@@ -118,9 +123,9 @@ r sessions stop "$s3" | grep -q "finished" || fail "sessions stop"
 [ "$(r sessions wait "$s3" --json | field '["results_ready"]')" = True ] || fail "wait after stop"
 
 # list: filters, pages, formats
-[ "$(r sessions list --json | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["sessions"]))')" = 3 ] ||
+[ "$(r sessions list --json | "$py" -c 'import json, sys; print(len(json.load(sys.stdin)["sessions"]))')" = 3 ] ||
   fail "sessions list"
-[ "$(r sessions list --limit 1 --all --json | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["sessions"]))')" = 3 ] ||
+[ "$(r sessions list --limit 1 --all --json | "$py" -c 'import json, sys; print(len(json.load(sys.stdin)["sessions"]))')" = 3 ] ||
   fail "sessions list --all"
 r sessions list --map 1 --state finished --format csv | head -1 | grep -q "^id,map,state" || fail "sessions list csv"
 expect 4 r sessions list --state sleeping
@@ -164,7 +169,7 @@ expect 4 r experiments table 99
 # watch a running one, its frames as JSON
 exp2=$(r experiments run --map 1 --planners random-walk --lengths 4 --restarts 3 -K 4 --budget 5000 2>/dev/null)
 r experiments watch "$exp2" --json --quiet >"$out/exp-frames"
-python3 - "$out/exp-frames" <<'PY' || fail "experiments watch --json"
+"$py" - "$out/exp-frames" <<'PY' || fail "experiments watch --json"
 import json, sys
 frames = [json.loads(line) for line in open(sys.argv[1])]
 assert frames[0]["type"] == "hello", frames[0]["type"]
@@ -179,8 +184,10 @@ expect 6 r experiments wait "$exp3" --timeout 0.5
 r experiments cancel "$exp3" >/dev/null
 expect 7 r experiments wait "$exp3"
 has "was cancelled" "$out/err"
+r experiments resume "$exp3" | grep -Eq "queued|running" || fail "experiments resume"
+r experiments cancel "$exp3" >/dev/null
 r experiments list | grep -q "cancelled" || fail "experiments list"
-[ "$(r experiments list --json | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["experiments"]))')" = 3 ] ||
+[ "$(r experiments list --json | "$py" -c 'import json, sys; print(len(json.load(sys.stdin)["experiments"]))')" = 3 ] ||
   fail "experiments list --json"
 for e in "$exp" "$exp2" "$exp3"; do r experiments delete "$e" >/dev/null; done
 expect 4 r experiments show "$exp3"
