@@ -17,6 +17,7 @@ add_library(curio_server_lib
   sessions/session_request.cc
   sessions/live_view.cc
   sessions/session.cc
+  sessions/session_queries.cc
   sessions/session_results.cc
   sessions/early_evaluation.cc
   sessions/session_service.cc

@@ -2,8 +2,11 @@
 // default, data kept in an embedded store.
 #include <CLI/CLI.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/thread_pool.hpp>
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -201,11 +204,22 @@ int main(int argc, char** argv) {
     std::printf("curio-server listening on http://%s:%u (data in %s)\n", bind.c_str(), server.port(), data_dir.c_str());
     std::fflush(stdout);
     net::signal_set signals(io, SIGINT, SIGTERM);
+    // After shutdown() every viewer has its goodbye and a close queued: the I/O
+    // threads stop once those have gone out (the viewers have let go), or after
+    // a grace period — stopping at once cut every viewer off without a word.
+    net::steady_timer drain(io);
+    std::chrono::steady_clock::time_point drain_deadline;
+    std::function<void()> stop_when_drained = [&] {
+      if (server_app.viewer_connections() == 0 || std::chrono::steady_clock::now() >= drain_deadline) return io.stop();
+      drain.expires_after(std::chrono::milliseconds(20));
+      drain.async_wait([&](auto) { stop_when_drained(); });
+    };
     signals.async_wait([&](auto, int) {
       log_info("server", "shutting down");
       server_app.shutdown();
       server.stop();
-      io.stop();
+      drain_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+      stop_when_drained();
     });
     std::vector<std::jthread> threads;
     for (unsigned i = 1; i < io_threads; ++i) threads.emplace_back([&io] { run_io(io); });

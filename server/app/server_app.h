@@ -61,6 +61,9 @@ class ServerApp {
   std::size_t temporaries_removed() const { return temporaries_removed_; }
   // The WebSocket endpoint for HttpServer.
   UpgradeHandler stream_endpoint(QueueLimits queue = {}, std::size_t max_viewers = 4096);
+  // Viewer connections of sessions and experiments still open (after
+  // shutdown(): those whose goodbye and close are still going out).
+  std::size_t viewer_connections() const { return hub_.connections() + experiment_hub_.connections(); }
 
  private:
   ServerOptions options_;

@@ -48,12 +48,18 @@ class StreamHub {
   // Frames viewers dropped because they were too slow, over all viewers.
   void count_dropped(std::uint64_t n) { dropped_ += n; }
   std::uint64_t dropped() const { return dropped_.load(); }
+  // Viewer connections alive, subscribed or not: one closed by close_all() is
+  // counted until its goodbye and close have gone out. What a stopping server waits for.
+  void connection_opened() { ++connections_; }
+  void connection_closed() { --connections_; }
+  std::size_t connections() const { return connections_.load(); }
 
  private:
   mutable std::mutex mutex_;
   std::map<std::int64_t, std::map<const Viewer*, std::weak_ptr<Viewer>>> viewers_;
   std::map<std::int64_t, std::uint64_t> sequence_;
   std::atomic<std::uint64_t> dropped_{0};
+  std::atomic<std::size_t> connections_{0};
 };
 
 }  // namespace curio::server

@@ -42,9 +42,14 @@ ViewerRequest parse_viewer_message(std::string_view text, bool is_text, std::str
 WebsocketViewer::WebsocketViewer(beast::tcp_stream&& stream, StreamHub& hub, std::int64_t session, Snapshot snapshot,
                                  Snapshot grid, Ending ending, QueueLimits queue)
     : ws_(std::move(stream)), hub_(hub), session_(session), snapshot_(std::move(snapshot)), grid_(std::move(grid)),
-      ending_(std::move(ending)), queue_(queue) {}
+      ending_(std::move(ending)), queue_(queue) {
+  hub_.connection_opened();
+}
 
-WebsocketViewer::~WebsocketViewer() { hub_.unsubscribe(session_, this); }
+WebsocketViewer::~WebsocketViewer() {
+  hub_.unsubscribe(session_, this);
+  hub_.connection_closed();
+}
 
 void WebsocketViewer::start(Request upgrade) {
   beast::get_lowest_layer(ws_).expires_never();

@@ -55,8 +55,8 @@ def test_joining_an_ended_session_gives_its_hello_grid_results_and_the_end(clien
 
 
 def test_a_session_stopped_before_its_first_step_ends_its_stream(client: Client, ready_map: Map) -> None:
-    # No results are computed without steps; the server sends the state and then
-    # leaves a live viewer's stream open (a viewer joining later gets its close).
+    # No results are computed without steps: the state frame ends the stream
+    # (the server then sends its goodbye and closes; the client ends either way).
     session = client.sessions.create(ready_map, autostart=False, **QUICK)
     with session.watch() as stream:
         assert isinstance(stream.poll(10), Hello)
