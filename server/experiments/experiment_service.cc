@@ -284,7 +284,9 @@ void ExperimentService::pump() {
   };
   for (bool dispatched = true; dispatched && in_flight_ < options_.parallel_jobs;) {
     dispatched = false;
-    for (const auto& [id, e] : experiments_) {
+    // Not a structured binding: clang 14 (the sanitizer and fuzz builds) cannot capture one in a lambda.
+    for (const auto& entry : experiments_) {
+      const std::shared_ptr<Experiment>& e = entry.second;
       if (e->state != ExperimentState::kRunning) continue;
       if (!e->prepared) {
         if (e->preparing) continue;
