@@ -30,19 +30,20 @@ class LiveServer {
     app_ = std::make_unique<server::ServerApp>(options);
     app_->start();
     limits.spool_dir = app_->folder().scratch();
-    server_ = std::make_unique<server::HttpServer>(io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0),
+    server_ = std::make_unique<server::HttpServer>(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0),
                                                    app_->router(), nullptr, limits, server::RequestObserver{},
                                                    app_->stream_endpoint());
     server_->start();
-    for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { io_.run(); });
+    for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { io_->run(); });
   }
   ~LiveServer() {
     app_->shutdown();
     server_->stop();
     work_.reset();
-    io_.stop();
+    io_->stop();
     for (auto& t : threads_) t.join();
     server_.reset();
+    io_.reset();
     app_.reset();
     std::filesystem::remove_all(dir_);
   }
@@ -117,8 +118,11 @@ class LiveServer {
 
  private:
   std::filesystem::path dir_;
-  net::io_context io_, client_io_;
-  std::optional<net::executor_work_guard<net::io_context::executor_type>> work_{io_.get_executor()};
+  // Before the app goes: handlers still queued own viewers, whose destructors leave the app's hub
+  // (curio-server's main destroys its io_context before its ServerApp too).
+  std::optional<net::io_context> io_{std::in_place};
+  net::io_context client_io_;
+  std::optional<net::executor_work_guard<net::io_context::executor_type>> work_{io_->get_executor()};
   std::unique_ptr<server::ServerApp> app_;
   std::unique_ptr<server::HttpServer> server_;
   std::vector<std::thread> threads_;

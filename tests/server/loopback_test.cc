@@ -36,16 +36,17 @@ class Loopback : public ::testing::Test {
     http_limits.max_header_bytes = 4096;
     if (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()).find("Token") != std::string::npos)
       http_limits.guard.access_token = "s3cret";
-    server_ = std::make_unique<HttpServer>(io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(),
+    server_ = std::make_unique<HttpServer>(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(),
                                            files_.get(), http_limits);
     server_->start();
-    thread_ = std::thread([this] { io_.run(); });
+    thread_ = std::thread([this] { io_->run(); });
   }
   void TearDown() override {
     server_->stop();
-    io_.stop();
+    io_->stop();
     thread_.join();
     server_.reset();
+    io_.reset();
     app_.reset();
     std::filesystem::remove_all(dir_);
   }
@@ -70,7 +71,9 @@ class Loopback : public ::testing::Test {
   }
 
   std::filesystem::path dir_;
-  net::io_context io_;
+  // Before the app goes: handlers still queued own viewers, whose destructors leave the app's hub
+  // (curio-server's main destroys its io_context before its ServerApp too).
+  std::optional<net::io_context> io_{std::in_place};
   std::unique_ptr<ServerApp> app_;
   std::unique_ptr<StaticFiles> files_;
   std::unique_ptr<HttpServer> server_;

@@ -62,11 +62,19 @@ TEST_F(SessionsTest, ValuesOfTheWrongTypeOrSizeAreRefusedByName) {
 }
 
 TEST_F(SessionsTest, StepsWaitingForABusyWorkerAreCountedLate) {
-  const int id = create({{"steps", 30}, {"budget", 100}, {"period_ms", 20}})["id"];
+  // The period is a few times what a step takes here (sanitizer builds and a loaded machine take
+  // several times longer), so that only the wait for a worker makes steps late.
+  const auto probe_start = std::chrono::steady_clock::now();
+  const int probe = create({{"steps", 10}, {"budget", 100}, {"period_ms", 0}})["id"];
+  wait_for(probe, [](const auto& s) { return s["state"] == "finished"; });
+  const auto step = (std::chrono::steady_clock::now() - probe_start) / 10;
+  const auto period = std::max<std::chrono::milliseconds>(std::chrono::milliseconds(20),
+                                                          std::chrono::duration_cast<std::chrono::milliseconds>(5 * step));
+  const int id = create({{"steps", 30}, {"budget", 100}, {"period_ms", period.count()}})["id"];
   wait_for(id, [](const auto& s) { return s["steps_done"].template get<int>() >= 2; });
-  // Both workers busy for 300 ms: the steps due meanwhile start (and end) late.
+  // Both workers busy for 15 periods: the steps due meanwhile start (and end) late.
   for (int i = 0; i < 2; ++i)
-    boost::asio::post(app_->workers(), [] { std::this_thread::sleep_for(std::chrono::milliseconds(300)); });
+    boost::asio::post(app_->workers(), [period] { std::this_thread::sleep_for(15 * period); });
   const auto done = wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
   EXPECT_GE(done["late_steps"].get<int>(), 1);
   EXPECT_LE(done["late_steps"].get<int>(), 10);  // the schedule re-anchors; it does not stay late
@@ -77,7 +85,7 @@ TEST_F(SessionsTest, RunsToTheEndStreamingEveryStepInOrder) {
   const auto done = wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
   EXPECT_EQ(done["steps_done"], 12);
   EXPECT_FALSE(done["last_step"]["candidates"].empty());
-  const auto f = frames(id);
+  const auto f = finished_frames(id);
   ASSERT_EQ(f.size(), 12u);
   for (std::size_t i = 0; i < f.size(); ++i) EXPECT_EQ(f[i]["step"], i);
 }
@@ -87,7 +95,7 @@ TEST_F(SessionsTest, SameSeedSameStepsThroughTheServer) {
   const int a = create(params)["id"], b = create(params)["id"];
   wait_for(a, [](const auto& s) { return s["state"] == "finished"; });
   wait_for(b, [](const auto& s) { return s["state"] == "finished"; });
-  const auto fa = frames(a), fb = frames(b);
+  const auto fa = finished_frames(a), fb = finished_frames(b);
   ASSERT_EQ(fa.size(), fb.size());
   for (std::size_t i = 0; i < fa.size(); ++i) {
     EXPECT_EQ(fa[i]["cell"], fb[i]["cell"]);
@@ -241,7 +249,7 @@ TEST_F(SessionsTest, CellSizeIsPerSession) {
 TEST_F(SessionsTest, StepFramesCarryOnlineAgreementAndAlignedColours) {
   const int id = create({{"steps", 6}, {"budget", 2000}, {"period_ms", 1}, {"K", 4}})["id"];
   wait_for(id, [](const auto& s) { return s["state"] == "finished"; });
-  const auto f = frames(id);
+  const auto f = finished_frames(id);
   ASSERT_EQ(f.size(), 6u);
   for (const auto& frame : f) {
     ASSERT_TRUE(frame["online_vs_truth"].is_object()) << frame.dump();  // the map has labels

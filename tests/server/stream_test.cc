@@ -92,10 +92,10 @@ class StreamTest : public ::testing::Test {
     std::filesystem::remove_all(dir_);
     app_ = std::make_unique<ServerApp>(testing::test_options(dir_));
     app_->start();
-    server_ = std::make_unique<HttpServer>(io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(),
+    server_ = std::make_unique<HttpServer>(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(),
                                            nullptr, HttpLimits{}, RequestObserver{}, app_->stream_endpoint(QueueLimits{8}));
     server_->start();
-    for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { io_.run(); });
+    for (int i = 0; i < 2; ++i) threads_.emplace_back([this] { io_->run(); });
     cv::Mat img(96, 96, CV_8UC3);
     cv::randu(img, 0, 255);
     std::vector<unsigned char> png;
@@ -107,9 +107,10 @@ class StreamTest : public ::testing::Test {
     app_->shutdown();
     server_->stop();
     work_.reset();
-    io_.stop();
+    io_->stop();
     for (auto& t : threads_) t.join();
     server_.reset();
+    io_.reset();
     app_.reset();
     std::filesystem::remove_all(dir_);
   }
@@ -148,8 +149,10 @@ class StreamTest : public ::testing::Test {
   }
 
   std::filesystem::path dir_;
-  net::io_context io_;
-  std::optional<net::executor_work_guard<net::io_context::executor_type>> work_{io_.get_executor()};
+  // Before the app goes: handlers still queued own viewers, whose destructors leave the app's hub
+  // (curio-server's main destroys its io_context before its ServerApp too).
+  std::optional<net::io_context> io_{std::in_place};
+  std::optional<net::executor_work_guard<net::io_context::executor_type>> work_{io_->get_executor()};
   std::unique_ptr<ServerApp> app_;
   std::unique_ptr<HttpServer> server_;
   std::vector<std::thread> threads_;
@@ -369,7 +372,7 @@ TEST_F(StreamTest, AViewerOfASessionStoppedBeforeItsFirstStepIsClosedNormally) {
 
 TEST_F(StreamTest, AForeignOriginIsA403ThatSaysWhy) {
   const int id = create_paused(5);
-  beast::tcp_stream s(io_);
+  beast::tcp_stream s(*io_);
   s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server_->port()));
   http::request<http::string_body> req{http::verb::get, "/api/sessions/" + std::to_string(id) + "/stream", 11};
   req.set(http::field::host, "127.0.0.1:" + std::to_string(server_->port()));

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
@@ -140,7 +141,18 @@ class AppTest : public ::testing::Test {
     ADD_FAILURE() << "timed out waiting for session " << id;
     return get(id);
   }
-  std::vector<nlohmann::json> frames(int id) { return events_->steps(id); }
+  // The step events of a session that has ended. Its record says "finished" a moment before
+  // the last step's event is out (the event is delivered outside the session's lock), so this
+  // waits (bounded) for the ending's state event, which is published after the last step's.
+  std::vector<nlohmann::json> finished_frames(int id) {
+    for (int i = 0; i < 4000; ++i) {
+      const auto states = events_->states(id);
+      if (std::find_if(states.begin(), states.end(), server::has_ended) != states.end()) return events_->steps(id);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ADD_FAILURE() << "session " << id << " published no ending";
+    return events_->steps(id);
+  }
 
   std::filesystem::path dir_;
   std::unique_ptr<RecordedEvents> events_;
