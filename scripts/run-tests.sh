@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Every test: install (with Chromium for the browser tests), the pinned npm
-# packages (playwright-core), fetch the test imagery, build, run the whole CTest
-# suite. Benchmarks are built (so they keep compiling) but not run; see README
+# Every test: install (with Chromium for the browser tests and clang for the
+# sanitizers), the pinned npm packages (playwright-core), fetch the test imagery,
+# build, run the whole CTest suite, then the bounded sanitizer stage: the fuzz
+# targets and server_test under ASan+UBSan in build-asan/ (scripts/sanitize.sh ci;
+# the whole suite under sanitizers is scripts/sanitize.sh asan|tsan, by hand).
+# Benchmarks are built (so they keep compiling) but not run; see README
 # "Performance". Browser screenshots land in build/web-artifacts/.
 # With --image, also the container image's build and smoke test
 # (docker/test-image.sh, CTest label "docker"; about 20 minutes more, so not in CI:
@@ -19,3 +22,4 @@ npm ci --no-audit --no-fund
 scripts/fetch-data.sh
 scripts/build.sh "-DCURIO_TEST_IMAGE=$image"
 ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 600
+scripts/sanitize.sh ci

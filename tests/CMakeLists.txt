@@ -5,7 +5,8 @@ function(curio_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE curio_core GTest::gtest GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${CURIO_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Labelled with the binary's name: `ctest -L '^server_test$'` runs one binary's tests (scripts/sanitize.sh).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 curio_test(core_grid_test core/cell_grid_test.cc core/cell_words_test.cc)
