@@ -1,5 +1,6 @@
 #include "core/features/texton_filter_bank.h"
 
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 
 namespace curio::features {
@@ -13,6 +14,20 @@ void blur(const cv::Mat& plane, cv::Mat& out, double sigma) {
   cv::GaussianBlur(plane, out, cv::Size(k, k), sigma, sigma, cv::BORDER_REFLECT_101);
 }
 
+// OpenCV 4.6 builds its BGR->Lab tables on the first conversion behind a plain
+// bool, not a lock: two threads converting for the first time at once both build
+// them, one set is lost (LeakSanitizer: 4.7 MB in 9 allocations, in a program of
+// OpenCV calls alone), and a third thread can read tables still being written.
+// One conversion under std::call_once builds them before any other can start.
+void build_lab_tables_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const cv::Mat pixel(1, 1, CV_32FC3, cv::Scalar(0.5, 0.5, 0.5));
+    cv::Mat lab;
+    cv::cvtColor(pixel, lab, cv::COLOR_BGR2Lab);
+  });
+}
+
 }  // namespace
 
 const std::vector<cv::Mat>& texton_responses(const cv::Mat& bgr, int y0, int y1, TextonWorkspace& ws) {
@@ -21,6 +36,7 @@ const std::vector<cv::Mat>& texton_responses(const cv::Mat& bgr, int y0, int y1,
   // image edge never reaches the kept rows because the margin covers every kernel.
   const int top = std::max(0, y0 - kTextonMargin), bottom = std::min(bgr.rows, y1 + kTextonMargin);
   bgr.rowRange(top, bottom).convertTo(ws.band, CV_32F, 1.0 / 255.0);
+  build_lab_tables_once();
   cv::cvtColor(ws.band, ws.lab, cv::COLOR_BGR2Lab);
   cv::split(ws.lab, ws.channels);
 

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "core/features/nearest_centre.h"
 #include "core/features/texton_filter_bank.h"
@@ -116,6 +117,33 @@ TEST(TextonFilterBank, BandsEqualTheWholeImage) {
     cv::minMaxLoc(diff, nullptr, &max);
     EXPECT_EQ(max, 0.0) << "filter " << d;
   }
+}
+
+// Two extractions starting at once (two map uploads) are the process's first Lab
+// conversions (CTest runs each test in a process of its own): OpenCV builds its
+// tables then without a lock. Both must give the serial responses; under
+// scripts/sanitize.sh, LeakSanitizer failed this test before the tables were
+// built once (4.7 MB of lost tables; Hardening.UploadsInFlightAreCapped found it).
+TEST(TextonFilterBank, FirstResponsesInTwoThreadsAtOnceAreTheSerialOnes) {
+  const cv::Mat img = photo()(cv::Rect(0, 0, 120, 90)).clone();
+  TextonWorkspace ws[2];
+  std::vector<cv::Mat> parallel[2];
+  {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 2; ++t)
+      threads.emplace_back([&, t] { parallel[t] = texton_responses(img, 0, img.rows, ws[t]); });
+    for (auto& th : threads) th.join();
+  }
+  TextonWorkspace serial_ws;
+  const auto serial = texton_responses(img, 0, img.rows, serial_ws);
+  for (int t = 0; t < 2; ++t)
+    for (int d = 0; d < kTextonDims; ++d) {
+      cv::Mat diff;
+      cv::absdiff(parallel[t][d], serial[d], diff);
+      double max = 0;
+      cv::minMaxLoc(diff, nullptr, &max);
+      EXPECT_EQ(max, 0.0) << "thread " << t << ", filter " << d;
+    }
 }
 
 // Every vector kernel finds exactly the portable kernel's centres, and those
