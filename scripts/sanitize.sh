@@ -42,7 +42,8 @@ case "$kind" in
   tsan)
     cmake -S . -B build-tsan -G Ninja "${flags[@]}" -DCURIO_SANITIZE=thread
     cmake --build build-tsan --parallel "$jobs" --target server_test experiment_test core_model_test
-    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+    # One suppression, in GDAL (loaded by OpenCV), documented in the file.
+    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp
     ctest --test-dir build-tsan --output-on-failure --parallel "$jobs" --timeout 1200 -L '^(server_test|experiment_test)$'
     ctest --test-dir build-tsan --output-on-failure --parallel "$jobs" --timeout 1200 -R '^(RealtimeRefiner|ContinuousRefiner)\.'
     ;;
