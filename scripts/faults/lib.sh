@@ -56,6 +56,15 @@ wait_until() {  # wait_until SECONDS COMMAND...
   done
 }
 
+# The same, polling every 20 ms: for a kill that must land inside a short phase.
+wait_until_fast() {  # wait_until_fast SECONDS COMMAND...
+  local deadline=$((SECONDS + $1)); shift
+  until "$@"; do
+    [ $SECONDS -ge $deadline ] && return 1
+    sleep 0.02
+  done
+}
+
 # Starts a server on a free port (--port 0; the port is read from its first
 # line); sets SERVER_PID, BASE and SERVER_LOG. Returns 1 if it exited instead.
 start_server() {  # start_server DATA-DIR [FLAGS...]
