@@ -6,7 +6,6 @@
 #include <boost/asio/thread_pool.hpp>
 #include <chrono>
 #include <cstdio>
-#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -207,24 +206,21 @@ int main(int argc, char** argv) {
     // After shutdown() every viewer has its goodbye and a close queued: the I/O
     // threads stop once those have gone out (the viewers have let go), or after
     // a grace period — stopping at once cut every viewer off without a word.
-    net::steady_timer drain(io);
-    std::chrono::steady_clock::time_point drain_deadline;
-    std::function<void()> stop_when_drained = [&] {
-      if (server_app.viewer_connections() == 0 || std::chrono::steady_clock::now() >= drain_deadline) return io.stop();
-      drain.expires_after(std::chrono::milliseconds(20));
-      drain.async_wait([&](auto) { stop_when_drained(); });
-    };
+    net::steady_timer grace(io);
     signals.async_wait([&](auto, int) {
       log_info("server", "shutting down");
       server_app.shutdown();
       server.stop();
-      drain_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-      stop_when_drained();
+      grace.expires_after(std::chrono::seconds(2));
+      grace.async_wait([&io](auto) { io.stop(); });
+      server_app.when_viewers_gone([&io] { io.stop(); });
     });
     std::vector<std::jthread> threads;
     for (unsigned i = 1; i < io_threads; ++i) threads.emplace_back([&io] { run_io(io); });
     run_io(io);
     threads.clear();
+    // Viewers still held by queued handlers go with the io_context, after it stopped.
+    server_app.when_viewers_gone({});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "curio-server: %s\n", e.what());
     return 1;

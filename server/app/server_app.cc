@@ -65,6 +65,17 @@ void ServerApp::shutdown() {
   workers_.join();
 }
 
+void ServerApp::when_viewers_gone(std::function<void()> done) {
+  if (!done) {
+    hub_.when_no_connections({});
+    experiment_hub_.when_no_connections({});
+    return;
+  }
+  // No viewer connects after shutdown (the server stops accepting first), so
+  // one hub after the other sees every last one.
+  hub_.when_no_connections([this, done] { experiment_hub_.when_no_connections(done); });
+}
+
 UpgradeHandler ServerApp::stream_endpoint(QueueLimits queue, std::size_t max_viewers) {
   const auto open = [this] { return hub_.viewers() + experiment_hub_.viewers(); };
   UpgradeHandler sessions = make_stream_endpoint(*sessions_, hub_, queue, max_viewers);

@@ -6,6 +6,7 @@
 
 #include <boost/asio/thread_pool.hpp>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "server/api/experiment_stream.h"
@@ -61,9 +62,10 @@ class ServerApp {
   std::size_t temporaries_removed() const { return temporaries_removed_; }
   // The WebSocket endpoint for HttpServer.
   UpgradeHandler stream_endpoint(QueueLimits queue = {}, std::size_t max_viewers = 4096);
-  // Viewer connections of sessions and experiments still open (after
-  // shutdown(): those whose goodbye and close are still going out).
-  std::size_t viewer_connections() const { return hub_.connections() + experiment_hub_.connections(); }
+  // After shutdown(): calls `done` once every viewer of sessions and
+  // experiments has had its goodbye and close go out (at once if there are
+  // none). An empty function forgets the one given before.
+  void when_viewers_gone(std::function<void()> done);
 
  private:
   ServerOptions options_;

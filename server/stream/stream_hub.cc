@@ -1,6 +1,7 @@
 #include "server/stream/stream_hub.h"
 
 #include <chrono>
+#include <utility>
 #include <vector>
 
 namespace curio::server {
@@ -73,6 +74,36 @@ void StreamHub::close_all(const std::string& reason) {
     for (auto& [id, v] : viewers_) sessions.push_back(id);
   }
   for (auto id : sessions) close_session(id, reason);
+}
+
+void StreamHub::connection_opened() {
+  std::lock_guard<std::mutex> lock(connections_mutex_);
+  ++connections_;
+}
+
+void StreamHub::connection_closed() {
+  std::function<void()> done;
+  {
+    std::lock_guard<std::mutex> lock(connections_mutex_);
+    if (--connections_ == 0) done = std::exchange(no_connections_, {});
+  }
+  if (done) done();
+}
+
+std::size_t StreamHub::connections() const {
+  std::lock_guard<std::mutex> lock(connections_mutex_);
+  return connections_;
+}
+
+void StreamHub::when_no_connections(std::function<void()> done) {
+  {
+    std::lock_guard<std::mutex> lock(connections_mutex_);
+    if (connections_ > 0 || !done) {
+      no_connections_ = std::move(done);
+      return;
+    }
+  }
+  done();
 }
 
 std::size_t StreamHub::viewers() const {

@@ -49,17 +49,23 @@ class StreamHub {
   void count_dropped(std::uint64_t n) { dropped_ += n; }
   std::uint64_t dropped() const { return dropped_.load(); }
   // Viewer connections alive, subscribed or not: one closed by close_all() is
-  // counted until its goodbye and close have gone out. What a stopping server waits for.
-  void connection_opened() { ++connections_; }
-  void connection_closed() { --connections_; }
-  std::size_t connections() const { return connections_.load(); }
+  // counted until its goodbye and close have gone out.
+  void connection_opened();
+  void connection_closed();
+  std::size_t connections() const;
+  // What a stopping server waits for: calls `done` once, when no viewer
+  // connection is left (at once if none is), from the thread that closed the
+  // last one. An empty function forgets the one given before.
+  void when_no_connections(std::function<void()> done);
 
  private:
   mutable std::mutex mutex_;
   std::map<std::int64_t, std::map<const Viewer*, std::weak_ptr<Viewer>>> viewers_;
   std::map<std::int64_t, std::uint64_t> sequence_;
   std::atomic<std::uint64_t> dropped_{0};
-  std::atomic<std::size_t> connections_{0};
+  mutable std::mutex connections_mutex_;  // connections_ and no_connections_ change together
+  std::size_t connections_ = 0;
+  std::function<void()> no_connections_;
 };
 
 }  // namespace curio::server

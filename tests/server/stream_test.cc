@@ -3,11 +3,13 @@
 
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include "server/app/server_app.h"
 #include "server/stream/frame_queue.h"
+#include "server/stream/stream_hub.h"
 #include "server/stream/websocket_viewer.h"
 #include "tests/core/test_data.h"
 #include "tests/server/http_test_util.h"
@@ -70,6 +72,28 @@ TEST(FrameQueue, AWaitingSnapshotIsNeverDroppedForRoom) {
   EXPECT_EQ(**q.pop(), "grid");
   EXPECT_EQ(**q.pop(), "live-10");
   EXPECT_FALSE(q.pop());
+}
+
+TEST(StreamHub, TheLastConnectionToCloseIsHeardOnceAndAForgottenWaitIsNot) {
+  StreamHub hub;
+  int heard = 0;
+  hub.when_no_connections([&] { ++heard; });
+  EXPECT_EQ(heard, 1) << "with no connection open, at once";
+  hub.connection_opened();
+  hub.connection_opened();
+  hub.when_no_connections([&] { ++heard; });
+  hub.connection_closed();
+  EXPECT_EQ(heard, 1) << "one connection is still open";
+  hub.connection_closed();
+  EXPECT_EQ(heard, 2);
+  hub.connection_opened();
+  hub.connection_closed();
+  EXPECT_EQ(heard, 2) << "once, not every time the count reaches zero";
+  hub.connection_opened();
+  hub.when_no_connections([&] { ++heard; });
+  hub.when_no_connections({});
+  hub.connection_closed();
+  EXPECT_EQ(heard, 2) << "forgotten";
 }
 
 TEST(ViewerMessages, OnlyAResyncIsAcceptedAndEveryOtherShapeIsExplained) {
@@ -272,6 +296,29 @@ TEST_F(StreamTest, ShutdownTellsEveryViewer) {
     EXPECT_EQ(last["type"], "goodbye");
     EXPECT_EQ(last["reason"], "the server is shutting down");
   }
+}
+
+TEST_F(StreamTest, AStoppingServerHearsWhenItsLastViewerHasLetGo) {
+  // curio-server stops its I/O threads on this signal instead of polling the viewer count.
+  const int a = create_paused(5), b = create_paused(5);
+  auto ca = connect(a), cb = connect(b);
+  EXPECT_EQ(ca->read()["type"], "hello");
+  EXPECT_EQ(cb->read()["type"], "hello");
+  app_->shutdown();
+  std::promise<void> gone;
+  std::future<void> heard = gone.get_future();
+  app_->when_viewers_gone([&gone] { gone.set_value(); });
+  // Each viewer's close waits for the client's answer, which comes only when it reads on.
+  EXPECT_EQ(heard.wait_for(std::chrono::milliseconds(200)), std::future_status::timeout);
+  for (auto* c : {ca.get(), cb.get()}) {
+    beast::error_code ec;
+    for (int i = 0; i < 10 && !ec; ++i) {
+      beast::flat_buffer frame;
+      c->ws.read(frame, ec);
+    }
+    EXPECT_EQ(ec, websocket::error::closed);
+  }
+  EXPECT_EQ(heard.wait_for(std::chrono::seconds(10)), std::future_status::ready);
 }
 
 TEST_F(StreamTest, AnyMessageIsAnsweredAndTheStreamGoesOn) {
