@@ -7,7 +7,7 @@
 // Z_b is cached before the timed runs (a map's Z_b is computed once per
 // parameters; the cold case is reported apart). Sessions step at the given
 // period (default 200 ms, the paper's pace); repetitions alternate the modes.
-// Run: build/bench/curio_bench_results [period_ms] [repetitions]
+// Run: build/bench/curio_bench_results [period_ms] [repetitions] [words_per_cell]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -27,11 +27,11 @@ namespace {
 
 class WorldMap : public MapSource {
  public:
-  WorldMap() {
+  explicit WorldMap(int words_per_cell) {
     WorldParams p;
     p.cols = p.rows = 64;
     p.cell_px = 16;
-    p.words_per_cell = 732;
+    p.words_per_cell = words_per_cell;
     p.num_topics = 8;
     p.vocab_size = 6000;
     world_ = sample_world(p, 11);
@@ -109,10 +109,12 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const std::int64_t period_ms = argc > 1 ? std::atoll(argv[1]) : 200;
   const int repetitions = argc > 2 ? std::atoi(argv[2]) : 3;
+  // 732 a cell: ≈3 M words, the paper's density; 256: ≈1 M, what Curio's words gave before #12.
+  const int words_per_cell = argc > 3 ? std::atoi(argv[3]) : 732;
   const auto dir = std::filesystem::temp_directory_path() / ("curio-results-bench-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   boost::asio::thread_pool workers(std::max(2u, std::thread::hardware_concurrency()));
-  WorldMap map;
+  WorldMap map(words_per_cell);
   std::printf("80 steps, 1 M token updates per step, %zu words, K = 16, period %lld ms, %u workers\n",
               map.words(1, 16)->num_words(), static_cast<long long>(period_ms),
               std::max(2u, std::thread::hardware_concurrency()));

@@ -166,10 +166,17 @@ void frozen(const CellJob& job, const FrozenModel& model, bool initial, Rng& rng
   const Valid<NB> valid(job.num_topics);
   __m512i nbr[NB];
   for (int b = 0; b < NB; ++b) nbr[b] = _mm512_loadu_si512(job.neighbourhood + b * kLanes);
-  const int S = job.stride;
-  for (std::size_t i = 0; i < job.num_words; ++i) {
-    const float* phi = model.word_given_topic + static_cast<std::size_t>(job.vocab[i]) * S;
-    const int k0 = initial ? -1 : job.labels[i];
+  // In locals: the label and count stores below could alias the job's fields,
+  // which the compiler would otherwise load again for every token.
+  const std::size_t S = static_cast<std::size_t>(job.stride), n = job.num_words;
+  const auto* vocab = job.vocab;
+  auto* labels = job.labels;
+  auto* cell_counts = job.cell_counts;
+  const float* word_given_topic = model.word_given_topic;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* phi = word_given_topic + static_cast<std::size_t>(vocab[i]) * S;
+    if (i + 1 < n) _mm_prefetch(reinterpret_cast<const char*>(word_given_topic + vocab[i + 1] * S), _MM_HINT_T0);
+    const int k0 = initial ? -1 : labels[i];
     __m512 p[NB];
     for (int b = 0; b < NB; ++b) {
       const __mmask16 own = initial ? 0 : lane_mask(k0, b);
@@ -179,14 +186,14 @@ void frozen(const CellJob& job, const FrozenModel& model, bool initial, Rng& rng
     }
     const int k1 = draw<NB>(p, valid, rng);
     if (k1 != k0) {
-      if (k0 >= 0) --job.cell_counts[k0];
-      ++job.cell_counts[k1];
+      if (k0 >= 0) --cell_counts[k0];
+      ++cell_counts[k1];
       for (int b = 0; b < NB; ++b) {
         const __mmask16 down = k0 >= 0 ? lane_mask(k0, b) : 0, up = lane_mask(k1, b);
         const __m512i lowered = _mm512_mask_sub_epi32(nbr[b], down, nbr[b], one);
         nbr[b] = _mm512_mask_add_epi32(lowered, up, lowered, one);
       }
-      job.labels[i] = static_cast<std::uint16_t>(k1);
+      labels[i] = static_cast<std::uint16_t>(k1);
     }
   }
   for (int b = 0; b < NB; ++b) _mm512_storeu_si512(job.neighbourhood + b * kLanes, nbr[b]);
