@@ -5,15 +5,11 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "core/image/byte_order.h"
 #include "core/image/map_image.h"
 
 namespace curio {
 namespace {
-
-std::uint32_t be32(const unsigned char* p) {
-  return static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 |
-         static_cast<std::uint32_t>(p[2]) << 8 | p[3];
-}
 
 [[noreturn]] void bad(const std::string& why) {
   throw MapImageError(MapImageError::Kind::kCorrupt, "GIMP pattern: " + why);
@@ -23,8 +19,8 @@ std::uint32_t be32(const unsigned char* p) {
 
 cv::Mat decode_gimp_pattern(std::span<const unsigned char> b) {
   if (b.size() < 24 || std::memcmp(b.data() + 20, "GPAT", 4) != 0) bad("missing GPAT magic");
-  const std::uint32_t header = be32(b.data()), version = be32(b.data() + 4), w = be32(b.data() + 8),
-                      h = be32(b.data() + 12), bpp = be32(b.data() + 16);
+  const std::uint32_t header = big_endian32(b.data()), version = big_endian32(b.data() + 4), w = big_endian32(b.data() + 8),
+                      h = big_endian32(b.data() + 12), bpp = big_endian32(b.data() + 16);
   if (version != 1) bad("unsupported version " + std::to_string(version));
   if (w == 0 || h == 0 || w > 8192 || h > 8192) bad("implausible size");
   if (bpp < 1 || bpp > 4) bad("bytes per pixel must be 1–4");

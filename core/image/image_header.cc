@@ -3,18 +3,17 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/image/byte_order.h"
+
 namespace curio {
 namespace {
-
-std::uint32_t be16(const unsigned char* p) { return static_cast<std::uint32_t>(p[0]) << 8 | p[1]; }
-std::uint32_t be32(const unsigned char* p) { return be16(p) << 16 | be16(p + 2); }
 
 std::optional<ImageHeader> png_header(std::span<const unsigned char> b, std::string& problem) {
   if (b.size() < 24 || std::memcmp(b.data() + 12, "IHDR", 4) != 0) {
     problem = "PNG header is cut short or has no IHDR chunk";
     return std::nullopt;
   }
-  return ImageHeader{ImageFormat::kPng, be32(b.data() + 16), be32(b.data() + 20)};
+  return ImageHeader{ImageFormat::kPng, big_endian32(b.data() + 16), big_endian32(b.data() + 20)};
 }
 
 std::optional<ImageHeader> jpeg_header(std::span<const unsigned char> b, std::string& problem) {
@@ -33,12 +32,12 @@ std::optional<ImageHeader> jpeg_header(std::span<const unsigned char> b, std::st
       i += 2;
       continue;
     }
-    const std::uint32_t length = be16(b.data() + i + 2);
+    const std::uint32_t length = big_endian16(b.data() + i + 2);
     if (length < 2) break;
     const bool start_of_frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (start_of_frame) {
       if (i + 9 > b.size()) break;
-      return ImageHeader{ImageFormat::kJpeg, be16(b.data() + i + 7), be16(b.data() + i + 5)};
+      return ImageHeader{ImageFormat::kJpeg, big_endian16(b.data() + i + 7), big_endian16(b.data() + i + 5)};
     }
     if (marker == 0xDA || marker == 0xD9) break;  // scan data before any frame header
     i += 2 + length;
@@ -50,10 +49,10 @@ std::optional<ImageHeader> jpeg_header(std::span<const unsigned char> b, std::st
 std::optional<ImageHeader> tiff_header(std::span<const unsigned char> b, std::string& problem) {
   const bool little = b[0] == 'I';
   const auto u16 = [&](std::size_t at) -> std::uint32_t {
-    return little ? (static_cast<std::uint32_t>(b[at + 1]) << 8 | b[at]) : be16(b.data() + at);
+    return little ? (static_cast<std::uint32_t>(b[at + 1]) << 8 | b[at]) : big_endian16(b.data() + at);
   };
   const auto u32 = [&](std::size_t at) -> std::uint32_t {
-    return little ? (u16(at + 2) << 16 | u16(at)) : be32(b.data() + at);
+    return little ? (u16(at + 2) << 16 | u16(at)) : big_endian32(b.data() + at);
   };
   if (b.size() < 8) {
     problem = "TIFF header is cut short";

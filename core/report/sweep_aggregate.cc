@@ -6,14 +6,10 @@
 #include <map>
 #include <tuple>
 
+#include "core/report/csv_number.h"
+
 namespace curio {
 namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 Summary summarise(const std::vector<double>& xs) {
   Summary s;
@@ -79,8 +75,8 @@ std::string aggregate_csv(const std::vector<AggregateRow>& rows) {
   for (const auto& r : rows) {
     out.append(r.map).append(",").append(r.planner).append(",").append(std::to_string(r.length));
     for (const auto& s : r.metrics) {
-      out.append(",").append(s.mean ? num(*s.mean) : std::string());
-      out.append(",").append(s.sd ? num(*s.sd) : std::string());
+      out.append(",").append(s.mean ? csv_number(*s.mean) : std::string());
+      out.append(",").append(s.sd ? csv_number(*s.sd) : std::string());
       out.append(",").append(std::to_string(s.n));
     }
     out += '\n';

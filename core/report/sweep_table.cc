@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/report/csv_number.h"
+
 
 namespace curio {
 namespace {
@@ -20,15 +22,10 @@ const std::vector<std::string> kHeader = {
     "mi_batch_cells", "nmi_batch_cells", "mi_random_words", "mi_zb_truth_words", "nmi_zb_truth_words",
     "mi_zb_truth_cells", "nmi_zb_truth_cells"};
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 void push(std::vector<std::string>& row, const std::optional<Agreement>& a) {
-  row.push_back(a ? num(a->mi_bits) : "");
-  row.push_back(a ? num(a->nmi) : "");
+  row.push_back(a ? csv_number(a->mi_bits) : "");
+  row.push_back(a ? csv_number(a->nmi) : "");
 }
 
 void sort_rows(CsvTable& t) {
@@ -57,7 +54,7 @@ CsvTable sweep_table(const std::vector<SweepResult>& results) {
     push(row, r.truth_cells);
     push(row, r.batch_words);
     push(row, r.batch_cells);
-    row.push_back(r.random_truth_words ? num(r.random_truth_words->mi_bits) : "");
+    row.push_back(r.random_truth_words ? csv_number(r.random_truth_words->mi_bits) : "");
     push(row, r.batch_truth_words);
     push(row, r.batch_truth_cells);
     t.push_back(std::move(row));

@@ -1,7 +1,5 @@
 #include "server/api/experiment_routes.h"
 
-#include <fstream>
-
 #include "core/explore/planner.h"
 #include "json/json_text.h"
 #include "json/parameters_json.h"
@@ -24,17 +22,7 @@ bool wants_csv(const RouteMatch& m) {
 }
 
 Response csv_response(std::string text, const std::string& filename) {
-  Response r = bytes_response(http::status::ok, std::move(text), "text/csv");
-  r.set(http::field::content_disposition, "attachment; filename=\"" + filename + "\"");
-  return r;
-}
-
-std::string content_type_of(const std::string& file) {
-  if (file.ends_with(".json")) return "application/json";
-  if (file.ends_with(".csv")) return "text/csv";
-  if (file.ends_with(".png")) return "image/png";
-  if (file.ends_with(".svg")) return "image/svg+xml";
-  return "application/octet-stream";
+  return download_response(std::move(text), "text/csv", filename);
 }
 
 nlohmann::json parameters_listing() {
@@ -108,11 +96,7 @@ void add_experiment_routes(Router& router, ExperimentService& experiments) {
   router.add(http::verb::get, "/api/experiments/{id}/results/{file}", [&experiments](const Request&, const RouteMatch& m) {
     const std::int64_t id = experiment_id(m);
     const std::string& file = m.params.at("file");
-    std::ifstream in(experiments.results_file(id, file), std::ios::binary);
-    Response r = bytes_response(http::status::ok, {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()},
-                                content_type_of(file));
-    r.set(http::field::content_disposition, "attachment; filename=\"experiment-" + std::to_string(id) + "-" + file + "\"");
-    return r;
+    return file_download(experiments.results_file(id, file), "experiment-" + std::to_string(id) + "-" + file);
   });
   router.add(http::verb::delete_, "/api/experiments/{id}", [&experiments](const Request& req, const RouteMatch& m) {
     experiments.remove(experiment_id(m));

@@ -97,13 +97,6 @@ std::string next_page(const RouteMatch& m, std::int64_t after) {
   return url + "cursor=" + std::to_string(after);
 }
 
-std::string content_type_of(const std::string& file) {
-  if (file.ends_with(".json")) return "application/json";
-  if (file.ends_with(".csv")) return "text/csv";
-  if (file.ends_with(".png")) return "image/png";
-  return "application/octet-stream";
-}
-
 }  // namespace
 
 void add_session_routes(Router& router, SessionService& sessions) {
@@ -158,18 +151,12 @@ void add_session_routes(Router& router, SessionService& sessions) {
   router.add(http::verb::get, "/api/sessions/{id}/results/{file}", [&sessions](const Request&, const RouteMatch& m) {
     const std::int64_t id = session_id(m);
     const std::string& file = m.params.at("file");
-    std::ifstream in(sessions.results_file(id, file), std::ios::binary);
-    Response r = bytes_response(http::status::ok, {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()},
-                                content_type_of(file));
-    r.set(http::field::content_disposition, "attachment; filename=\"session-" + std::to_string(id) + "-" + file + "\"");
-    return r;
+    return file_download(sessions.results_file(id, file), "session-" + std::to_string(id) + "-" + file);
   });
   router.add(http::verb::get, "/api/sessions/{id}/results.zip", [&sessions](const Request&, const RouteMatch& m) {
     const std::int64_t id = session_id(m);
     const std::string folder = "session-" + std::to_string(id);
-    Response r = bytes_response(http::status::ok, zip_archive(sessions.results_files(id), folder), "application/zip");
-    r.set(http::field::content_disposition, "attachment; filename=\"" + folder + "-results.zip\"");
-    return r;
+    return download_response(zip_archive(sessions.results_files(id), folder), "application/zip", folder + "-results.zip");
   });
   router.add_async(http::verb::delete_, "/api/sessions/{id}", [&sessions](const Request& req, const RouteMatch& m, Reply reply) {
     // Answered once the session's files and record are gone (after any step or results in progress).

@@ -52,26 +52,11 @@ Response StaticFiles::serve(const Request& request) const {
   std::string body(static_cast<std::size_t>(size), '\0');
   in.read(body.data(), static_cast<std::streamsize>(size));
   Response r = bytes_response(http::status::ok, request.method() == http::verb::head ? std::string() : std::move(body),
-                              mime_type(*file), request.version());
+                              media_type_of(*file), request.version());
   if (request.method() == http::verb::head) r.content_length(size);
   r.set(http::field::cache_control, "no-cache");
   r.keep_alive(request.keep_alive());
   return r;
-}
-
-std::string mime_type(const fs::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".html") return "text/html; charset=utf-8";
-  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
-  if (ext == ".css") return "text/css; charset=utf-8";
-  if (ext == ".json") return "application/json";
-  if (ext == ".yaml" || ext == ".yml") return "application/yaml";
-  if (ext == ".svg") return "image/svg+xml";
-  if (ext == ".png") return "image/png";
-  if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
-  if (ext == ".ico") return "image/x-icon";
-  if (ext == ".woff2") return "font/woff2";
-  return "application/octet-stream";
 }
 
 }  // namespace curio::server

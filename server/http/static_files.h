@@ -28,6 +28,4 @@ class StaticFiles {
   std::size_t max_file_bytes_;
 };
 
-std::string mime_type(const std::filesystem::path& path);
-
 }  // namespace curio::server

@@ -166,6 +166,21 @@ TEST_F(StaticFilesTest, ServesFilesWithTheirTypes) {
             "text/javascript; charset=utf-8");
 }
 
+TEST(Downloads, AreTypedByExtensionAndNamedForSaving) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("downloads-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "runs.csv") << "job,map\n";
+  const Response csv = file_download(dir / "runs.csv", "experiment-3-runs.csv");
+  EXPECT_EQ(csv.body(), "job,map\n");
+  EXPECT_EQ(csv[http::field::content_type], "text/csv");
+  EXPECT_EQ(csv[http::field::content_disposition], "attachment; filename=\"experiment-3-runs.csv\"");
+  for (const auto& [name, type] : std::vector<std::pair<std::string, std::string>>{
+           {"summary.json", "application/json"}, {"labelling.png", "image/png"}, {"results.zip", "application/zip"},
+           {"model.curio", "application/octet-stream"}, {"index.html", "text/html; charset=utf-8"}})
+    EXPECT_EQ(media_type_of(name), type) << name;
+  std::filesystem::remove_all(dir);
+}
+
 TEST_F(StaticFilesTest, NeverEscapesTheRoot) {
   const StaticFiles files(root_);
   for (const char* target : {"/../secret.txt", "/js/../../secret.txt", "/%2e%2e/secret.txt", "/js/%2E%2E/%2E%2E/secret.txt",
