@@ -10,7 +10,7 @@ namespace curio::features {
 namespace {
 
 constexpr int kPatch = 31, kHalfPatch = kPatch / 2;
-constexpr int kBandRows = 256;  // grid rows per band are those whose y falls in one band of pixels
+constexpr int kOrbBandRows = 256;  // grid rows per band are those whose y falls in one band of pixels
 
 // First moments of a disc, as correlation kernels: Σ u·I and Σ v·I around a pixel.
 std::pair<cv::Mat, cv::Mat> moment_kernels() {
@@ -64,7 +64,7 @@ std::vector<OrbDescriptor> dense_orb_descriptors(const cv::Mat& grey, const Dens
 
   std::vector<OrbDescriptor> out;
   if (where) where->clear();
-  const int band = (kBandRows / coarsest) * coarsest;
+  const int band = (kOrbBandRows / coarsest) * coarsest;
   for (int y0 = 0; y0 < grey.rows; y0 += band) {
     const int y1 = std::min(grey.rows, y0 + band);
     const int first_row = (y0 + grid.step - 1) / grid.step * grid.step;

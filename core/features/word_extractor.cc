@@ -13,7 +13,7 @@
 namespace curio::features {
 namespace {
 
-constexpr int kBandRows = 256;  // rows per texton band: bounds memory on large maps
+constexpr int kTextonBandRows = 256;  // rows per texton band: bounds memory on large maps
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -94,8 +94,8 @@ std::vector<OrbDescriptor> orb_descriptors(const cv::Mat& bgr, int max_keypoints
 std::vector<std::vector<float>> texton_samples(const cv::Mat& bgr, int stride) {
   std::vector<std::vector<float>> dims(kTextonDims);
   TextonWorkspace ws;
-  for (int y0 = 0; y0 < bgr.rows; y0 += kBandRows) {
-    const int y1 = std::min(bgr.rows, y0 + kBandRows);
+  for (int y0 = 0; y0 < bgr.rows; y0 += kTextonBandRows) {
+    const int y1 = std::min(bgr.rows, y0 + kTextonBandRows);
     const auto& planes = texton_responses(bgr, y0, y1, ws);
     for (int y = y0; y < y1; ++y) {
       if (y % stride) continue;
@@ -153,7 +153,7 @@ ExtractedWords extract_words(const cv::Mat& bgr, const Dictionaries& dictionarie
     const TextonDictionary& dict = *dictionaries.textons;
     const auto search = dict.search();
     const int stride = config.effective_texton_stride(bgr.cols, bgr.rows);
-    const int band = (kBandRows / stride) * stride;  // bands start on sampled rows
+    const int band = (kTextonBandRows / stride) * stride;  // bands start on sampled rows
     const std::size_t per_row = (bgr.cols + stride - 1) / stride;
     const std::size_t sampled_rows = (bgr.rows + stride - 1) / stride;
     out.words.reserve(out.words.size() + per_row * sampled_rows);

@@ -26,7 +26,7 @@ using nlohmann::json;
 // they are no flags of `run` (server/experiments/experiment_request.cc).
 const std::vector<std::string> kPerJob = {"planner", "planner_params", "steps", "seed", "start", "mode", "period_ms"};
 
-void judge(const json& e) {
+void judge_experiment(const json& e) {
   const std::string name = "experiment " + std::to_string(integer_of(member(e, "id")));
   const std::string state = string_of(member(e, "state"));
   if (state == "failed") throw RunFailed(name + " failed: " + string_of(member(e, "error")));
@@ -34,7 +34,7 @@ void judge(const json& e) {
 }
 
 const RunKind kExperiment = {"experiment", "/api/experiments", watch_experiment, wait_for_experiment,
-                             experiment_line, experiment_text, judge};
+                             experiment_line, experiment_text, judge_experiment};
 
 struct Run {
   std::vector<std::int64_t> map_ids;

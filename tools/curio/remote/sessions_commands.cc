@@ -21,7 +21,7 @@ namespace {
 using nlohmann::json;
 
 // A session that ended badly fails the command (exit 7) once its record is printed.
-void judge(const json& session) {
+void judge_session(const json& session) {
   const std::string name = "session " + std::to_string(integer_of(member(session, "id")));
   if (string_of(member(session, "state")) == "failed")
     throw RunFailed(name + " failed: " + string_of(member(session, "error")));
@@ -29,7 +29,7 @@ void judge(const json& session) {
     throw RunFailed(name + "'s results could not be made: " + string_of(member(session, "results_error")));
 }
 
-const RunKind kSession = {"session", "/api/sessions", watch_session, wait_for_session, session_line, session_text, judge};
+const RunKind kSession = {"session", "/api/sessions", watch_session, wait_for_session, session_line, session_text, judge_session};
 
 struct Create {
   std::int64_t map_id = 0;
