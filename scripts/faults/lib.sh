@@ -47,23 +47,18 @@ faults_cleanup() {
   return 0
 }
 
-# Waits until a command succeeds, polling every 0.1 s, for at most SECONDS.
-wait_until() {  # wait_until SECONDS COMMAND...
-  local deadline=$((SECONDS + $1)); shift
+# Waits until a command succeeds, polling every INTERVAL seconds, for at most
+# SECONDS; wait_until polls every 0.1 s, wait_until_fast every 20 ms (for a kill
+# that must land inside a short phase).
+wait_every() {  # wait_every INTERVAL SECONDS COMMAND...
+  local interval="$1" deadline=$((SECONDS + $2)); shift 2
   until "$@"; do
     [ $SECONDS -ge $deadline ] && return 1
-    sleep 0.1
+    sleep "$interval"
   done
 }
-
-# The same, polling every 20 ms: for a kill that must land inside a short phase.
-wait_until_fast() {  # wait_until_fast SECONDS COMMAND...
-  local deadline=$((SECONDS + $1)); shift
-  until "$@"; do
-    [ $SECONDS -ge $deadline ] && return 1
-    sleep 0.02
-  done
-}
+wait_until() { wait_every 0.1 "$@"; }         # wait_until SECONDS COMMAND...
+wait_until_fast() { wait_every 0.02 "$@"; }   # wait_until_fast SECONDS COMMAND...
 
 # Starts a server on a free port (--port 0; the port is read from its first
 # line); sets SERVER_PID, BASE and SERVER_LOG. Returns 1 if it exited instead.
