@@ -3,7 +3,7 @@
 #   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite
 #                              (the shell and browser tests drive ASan binaries too), plus the
 #                              fuzz targets (CURIO_FUZZ_SECONDS each, default 30)
-#   scripts/sanitize.sh ci     what scripts/run-tests.sh (CI) runs, about 15 minutes on 2 cores
+#   scripts/sanitize.sh ci     what scripts/run-tests.sh (CI) runs, about 13 minutes on 2 cores
 #                              (docs/fuzzing.md): under ASan + UBSan every regression input and
 #                              seed replayed, each fuzzer for CURIO_FUZZ_SECONDS (default 30),
 #                              then every GoogleTest binary; then the tsan part

@@ -19,8 +19,8 @@ namespace {
 
 cv::Mat decode_gimp_pattern(std::span<const unsigned char> b) {
   if (b.size() < 24 || std::memcmp(b.data() + 20, "GPAT", 4) != 0) bad("missing GPAT magic");
-  const std::uint32_t header = big_endian32(b.data()), version = big_endian32(b.data() + 4), w = big_endian32(b.data() + 8),
-                      h = big_endian32(b.data() + 12), bpp = big_endian32(b.data() + 16);
+  const std::uint32_t header = big_endian32(b.data()), version = big_endian32(b.data() + 4);
+  const std::uint32_t w = big_endian32(b.data() + 8), h = big_endian32(b.data() + 12), bpp = big_endian32(b.data() + 16);
   if (version != 1) bad("unsupported version " + std::to_string(version));
   if (w == 0 || h == 0 || w > 8192 || h > 8192) bad("implausible size");
   if (bpp < 1 || bpp > 4) bad("bytes per pixel must be 1–4");
