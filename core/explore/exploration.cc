@@ -19,12 +19,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Word perplexity (Eq. 7) over all words of the distinct cells on the path.
 double path_perplexity(const TopicModel& model, const std::vector<double>& path_topics,
                        const std::vector<CellId>& visited) {
+  const std::vector<double> log_p = log_word_given_path(model, path_topics);
   double log_sum = 0;
   std::size_t n = 0;
   for (CellId c : visited) {
     const std::size_t w = model.words().count(c);
     if (w == 0) continue;
-    log_sum += std::log(word_perplexity(model, c, path_topics)) * static_cast<double>(w);
+    log_sum += std::log(word_perplexity_from_table(model, c, log_p)) * static_cast<double>(w);
     n += w;
   }
   return n == 0 ? 1.0 : std::exp(log_sum / static_cast<double>(n));

@@ -27,19 +27,40 @@ double word_perplexity(const TopicModel& model, CellId g) {
   return word_perplexity(model, g, path_topic_distribution(model));
 }
 
-double word_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics) {
-  const auto vocab = model.words().vocab_of(g);
+namespace {
+
+// log P(v | P) of Eq. 7 for one word type; pv: room for K values.
+double log_word_given_path_of(const TopicModel& model, VocabId v, const std::vector<double>& path_topics, double* pv) {
+  word_given_topic(model, v, -1, pv);
+  double p = 0;
+  for (int k = 0; k < model.num_topics(); ++k) p += pv[k] * path_topics[k];
+  return std::log(p);
+}
+
+template <typename LogOfWord>
+double perplexity_of_words(std::span<const VocabId> vocab, LogOfWord log_of) {
   if (vocab.empty()) return 1.0;
-  const int K = model.num_topics();
-  std::vector<double> pv(K);
   double log_sum = 0;
-  for (VocabId v : vocab) {
-    word_given_topic(model, v, -1, pv.data());
-    double p = 0;
-    for (int k = 0; k < K; ++k) p += pv[k] * path_topics[k];
-    log_sum += std::log(p);
-  }
+  for (VocabId v : vocab) log_sum += log_of(v);
   return std::exp(-log_sum / static_cast<double>(vocab.size()));
+}
+
+}  // namespace
+
+double word_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics) {
+  std::vector<double> pv(model.num_topics());
+  return perplexity_of_words(model.words().vocab_of(g),
+                             [&](VocabId v) { return log_word_given_path_of(model, v, path_topics, pv.data()); });
+}
+
+std::vector<double> log_word_given_path(const TopicModel& model, const std::vector<double>& path_topics) {
+  std::vector<double> pv(model.num_topics()), table(model.vocab_size());
+  for (VocabId v = 0; v < table.size(); ++v) table[v] = log_word_given_path_of(model, v, path_topics, pv.data());
+  return table;
+}
+
+double word_perplexity_from_table(const TopicModel& model, CellId g, std::span<const double> log_word_given_path) {
+  return perplexity_of_words(model.words().vocab_of(g), [&](VocabId v) { return log_word_given_path[v]; });
 }
 
 double topic_perplexity(const TopicModel& model, CellId g, Rng& rng) {

@@ -3,6 +3,9 @@
 // word perplexity used to follow convergence.
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "core/model/topic_model.h"
 #include "core/random/rng.h"
 
@@ -16,6 +19,13 @@ std::vector<double> path_topic_distribution(const TopicModel& model);
 // A cell without words has perplexity 1.
 double word_perplexity(const TopicModel& model, CellId g);
 double word_perplexity(const TopicModel& model, CellId g, const std::vector<double>& path_topics);
+// log Σ_k P(v | k) P(k | P) for every word type v, as the line above computes it
+// for each word: one table per model state, after which a cell's word
+// perplexity costs a lookup a word (the path's word perplexity covers every
+// visited word at every step).
+std::vector<double> log_word_given_path(const TopicModel& model, const std::vector<double>& path_topics);
+// Eq. 7 from that table: the same number as from path_topics, bit for bit.
+double word_perplexity_from_table(const TopicModel& model, CellId g, std::span<const double> log_word_given_path);
 
 // Eq. 8: each word of g gets a temporary label drawn from Eq. 2 with g's
 // neighbourhood counts — nothing is added to the model; if g is already in the

@@ -29,7 +29,9 @@ LiveView make_live_view(std::int64_t session, const Exploration& run, const Grou
   std::vector<std::uint16_t> online(g.num_cells(), 0xFFFF);
   for (CellId c = 0; c < g.num_cells(); ++c) {
     if (!model.is_added(c) || model.words().count(c) == 0) continue;
-    std::vector<std::uint32_t> counts = topic_counts(model.labels_of(c), K);
+    // The model's own n_c^k: the labels' counts without reading every label.
+    std::vector<std::uint32_t> counts(K);
+    for (int k = 0; k < K; ++k) counts[k] = static_cast<std::uint32_t>(model.cell_topic_count(c, k));
     online[c] = majority_topic(counts);
     view.cell_topics.emplace(c, std::move(counts));
   }

@@ -53,6 +53,18 @@ TEST(Perplexity, WordPerplexityMatchesHandComputation) {
   EXPECT_NEAR(word_perplexity(model, 1), std::exp(-expected_log), 1e-12);
 }
 
+TEST(Perplexity, TheWordTableGivesEveryCellsPerplexityBitForBit) {
+  // What the path's word perplexity reads at every step, against Eq. 7 word by word.
+  const World world = small_world(7, 8, 8, 30, 40);
+  TopicModel model(world.words, params_with(4), 2);
+  for (CellId c = 0; c < 40; c += 3) model.add_cell(c);
+  const std::vector<double> path_topics = path_topic_distribution(model);
+  const std::vector<double> table = log_word_given_path(model, path_topics);
+  ASSERT_EQ(table.size(), model.vocab_size());
+  for (CellId c = 0; c < world.grid.num_cells(); ++c)
+    EXPECT_EQ(word_perplexity_from_table(model, c, table), word_perplexity(model, c, path_topics)) << "cell " << c;
+}
+
 TEST(Perplexity, TopicPerplexityAddsNothingAndIsSeeded) {
   const World world = small_world(2);
   TopicModel model(world.words, params_with(4), 1);
