@@ -232,7 +232,7 @@ void Session::compute_results() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (deleted_ || results_ready_ || context_.stopping) return;
-    none_to_compute = steps_done_ == 0 || context_.results_dir.empty();
+    none_to_compute = !has_results_to_compute_locked();
   }
   if (none_to_compute) {
     if (context_.events) context_.events->ended_without_results(id_);

@@ -64,6 +64,8 @@ class Session : public std::enable_shared_from_this<Session> {
   // Runs work on the strand, logging (never letting out) what it throws.
   void on_strand(std::function<void(Session&)> work);
   SessionInfo info_locked(bool with_last_step = true) const;
+  // Whether an ended session has results to make: it took a step, and this server keeps results.
+  bool has_results_to_compute_locked() const { return steps_done_ > 0 && !context_.results_dir.empty(); }
   void note_times_locked();  // started_at and finished_at, as the state now says
   std::filesystem::path results_dir() const;
 

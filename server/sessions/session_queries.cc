@@ -31,7 +31,7 @@ SessionInfo Session::info_locked(bool with_last_step) const {
   i.results_ready = results_ready_;
   i.results_error = results_error_;
   i.results_pending = state_ == SessionState::kFinished && !deleted_ && !results_ready_ && results_error_.empty() &&
-                      steps_done_ > 0 && !context_.results_dir.empty() && !context_.stopping;
+                      has_results_to_compute_locked() && !context_.stopping;
   i.times = times_;
   if (with_last_step) i.last_step = last_step_;
   return i;
