@@ -61,10 +61,15 @@ void WebsocketViewer::start(Request upgrade) {
     if (ec) return;
     // Subscribed before the ending is judged: results published meanwhile reach this viewer.
     self->hub_.subscribe(self->session_, self);
+    // Judged before the snapshot is taken: a session that ends in between is
+    // then heard of from the hub (its state frame, its results or its close)
+    // after a hello that may still show it going on, never cut short.
+    const auto last = self->ending_ ? self->ending_() : std::nullopt;
     self->send_snapshot();
-    if (const auto last = self->ending_ ? self->ending_() : std::nullopt) {
+    if (last) {
       if (!last->empty()) self->queue_.push(std::make_shared<const std::string>(*last));
-      self->close("the session has ended", CloseKind::kEnded);
+      // At once, not posted: a frame the hub delivers from now on would repeat what was just queued.
+      self->close_now("the session has ended", CloseKind::kEnded);
     }
     self->read_next();
   });
@@ -109,14 +114,15 @@ void WebsocketViewer::deliver(Frame frame) {
 }
 
 void WebsocketViewer::close(const std::string& reason, CloseKind kind) {
-  net::post(ws_.get_executor(), [self = shared_from_this(), reason, kind] {
-    if (self->closing_) return;
-    self->close_code_ = kind == CloseKind::kEnded ? websocket::close_code::normal : websocket::close_code::going_away;
-    self->queue_.push(
-        std::make_shared<const std::string>(json_text({{"type", "goodbye"}, {"session", self->session_}, {"reason", reason}})));
-    self->closing_ = true;
-    self->write_next();
-  });
+  net::post(ws_.get_executor(), [self = shared_from_this(), reason, kind] { self->close_now(reason, kind); });
+}
+
+void WebsocketViewer::close_now(const std::string& reason, CloseKind kind) {
+  if (closing_) return;
+  close_code_ = kind == CloseKind::kEnded ? websocket::close_code::normal : websocket::close_code::going_away;
+  queue_.push(std::make_shared<const std::string>(json_text({{"type", "goodbye"}, {"session", session_}, {"reason", reason}})));
+  closing_ = true;
+  write_next();
 }
 
 void WebsocketViewer::write_next() {

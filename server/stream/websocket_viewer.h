@@ -38,6 +38,8 @@ class WebsocketViewer : public Viewer, public std::enable_shared_from_this<Webso
 
  private:
   void send_snapshot();
+  // On the viewer's strand: the goodbye after what is queued; nothing is queued after it.
+  void close_now(const std::string& reason, CloseKind kind);
   void send_error(const std::string& detail);
   bool take_resync_token();
   void write_next();

@@ -3,6 +3,7 @@
 
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <atomic>
 #include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
@@ -161,10 +162,13 @@ class StreamTest : public ::testing::Test {
     }
   };
   std::unique_ptr<Client> connect(int session, const std::string& origin = "") {
+    return connect_to(server_->port(), session, origin);
+  }
+  std::unique_ptr<Client> connect_to(unsigned short port, int session, const std::string& origin = "") {
     auto c = std::make_unique<Client>();
-    beast::get_lowest_layer(c->ws).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server_->port()));
+    beast::get_lowest_layer(c->ws).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
     beast::get_lowest_layer(c->ws).expires_after(std::chrono::seconds(20));
-    const std::string host = "127.0.0.1:" + std::to_string(server_->port());
+    const std::string host = "127.0.0.1:" + std::to_string(port);
     c->ws.set_option(websocket::stream_base::decorator([origin](websocket::request_type& req) {
       if (!origin.empty()) req.set(http::field::origin, origin);
     }));
@@ -415,6 +419,48 @@ TEST_F(StreamTest, AViewerOfASessionStoppedBeforeItsFirstStepIsClosedNormally) {
   }
   EXPECT_EQ(live->ws.reason().code, websocket::close_code::normal);
   EXPECT_EQ(types, (std::vector<std::string>{"state", "goodbye"}));
+}
+
+// CI found this race: the stop landed after the viewer's hello was made and
+// before its ending was judged, so the viewer was closed at once and the stop's
+// state frame, published a moment later, was dropped. Here the session "ends"
+// inside the snapshot, deterministically; its state frame and close then come
+// from the hub, as the session's strand sends them.
+TEST_F(StreamTest, ASessionThatEndsWhileItsHelloIsMadeIsHeardOfFromTheHub) {
+  StreamHub hub;
+  static constexpr std::int64_t kSession = 7;
+  std::atomic<bool> ended{false};
+  const UpgradeHandler endpoint = [&hub, &ended](beast::tcp_stream& stream, Request& req) -> std::optional<Response> {
+    auto viewer = std::make_shared<WebsocketViewer>(
+        std::move(stream), hub, kSession,
+        [&ended] {
+          ended = true;  // the stop's state change, synchronous in the request that asks for it
+          return std::string(R"({"state":"created"})");
+        },
+        WebsocketViewer::Snapshot{},
+        [&ended]() -> std::optional<std::string> { return ended ? std::optional<std::string>("") : std::nullopt; });
+    viewer->start(std::move(req));
+    return std::nullopt;
+  };
+  HttpServer server(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(), nullptr, HttpLimits{},
+                    RequestObserver{}, endpoint);
+  server.start();
+  auto c = connect_to(server.port(), kSession);
+  EXPECT_EQ(c->read()["type"], "hello");
+  hub.publish(kSession, "state", R"({"state":"stopped"})");
+  hub.close_session(kSession, "the session has ended", CloseKind::kEnded);
+  std::vector<std::string> types;
+  try {
+    for (;;) types.push_back(c->read()["type"]);
+  } catch (const beast::system_error& e) {
+    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
+  }
+  EXPECT_EQ(types, (std::vector<std::string>{"state", "goodbye"}));
+  // The viewer leaves the hub in its destructor: the hub must outlive it.
+  std::promise<void> let_go;
+  hub.when_no_connections([&let_go] { let_go.set_value(); });
+  EXPECT_EQ(let_go.get_future().wait_for(std::chrono::seconds(10)), std::future_status::ready);
+  server.stop();
 }
 
 TEST_F(StreamTest, AForeignOriginIsA403ThatSaysWhy) {
