@@ -13,6 +13,7 @@ add_library(curio_core
   model/continuous_refiner.cc
   model/batch_learning.cc
   model/frozen_labeler.cc
+  model/map_labels_file.cc
   model/perplexity.cc
   model/candidate_surprise.cc
   model/model_file.cc

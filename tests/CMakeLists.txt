@@ -18,7 +18,8 @@ curio_test(core_model_test
   core/perplexity_test.cc
   core/model_file_test.cc
   core/batch_learning_test.cc
-  core/frozen_labeler_test.cc)
+  core/frozen_labeler_test.cc
+  core/map_labels_file_test.cc)
 curio_test(core_world_test core/generative_world_test.cc)
 curio_test(core_eval_test core/mutual_information_test.cc core/topic_alignment_test.cc core/signed_rank_test.cc)
 
@@ -46,7 +47,7 @@ function(curio_server_test name)
 endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_routes_test.cc server/session_service_test.cc server/stream_test.cc server/hardening_test.cc
-  server/store_test.cc server/session_api_test.cc)
+  server/store_test.cc server/session_api_test.cc server/parked_labels_test.cc)
 curio_server_test(experiment_test server/experiment_request_test.cc server/experiment_routes_test.cc
   server/experiment_stream_test.cc)
 

@@ -87,6 +87,7 @@ const StepRecord& Exploration::step() {
   r.refinement_tokens = refiner_.refine(stop).token_updates;
   r.refine_seconds = seconds_since(t0);
   const auto labels = model_.labels_of(current_);
+  r.words = labels.size();
   r.labels.assign(labels.begin(), labels.end());
 
   const auto t1 = std::chrono::steady_clock::now();
@@ -117,6 +118,11 @@ const StepRecord& Exploration::step() {
   r.topic_weights = path_topic_distribution(model_);
   r.path_word_perplexity = path_perplexity(model_, r.topic_weights, visited_);
   current_ = r.next;
+  if (!records_.empty()) {
+    StepRecord& earlier = records_.back();
+    std::vector<TopicLabel>().swap(earlier.labels);
+    std::vector<double>().swap(earlier.topic_weights);
+  }
   records_.push_back(std::move(r));
   return records_.back();
 }

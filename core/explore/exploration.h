@@ -33,15 +33,19 @@ struct ExplorationParams {
   void validate(const CellGrid& grid) const;
 };
 
-// Everything one step yields: the stream a viewer is sent.
+// Everything one step yields: the stream a viewer is sent. `labels` and
+// `topic_weights` are the newest step's only: an earlier step's are released
+// when the next step is taken, so a long run keeps its path table, not a copy
+// of every visited cell's labels (issue #10: memory flat after warm-up).
 struct StepRecord {
   std::size_t step = 0;  // 0-based
   CellId cell = 0;
   bool revisit = false;
-  std::vector<TopicLabel> labels;           // the cell's words' topic labels after refinement
+  std::size_t words = 0;                    // the cell's word count
+  std::vector<TopicLabel> labels;           // the cell's words' topic labels after refinement (newest step)
   std::vector<CandidateScore> candidates;   // weights and perplexities of the next-step candidates
   CellId next = 0;
-  std::vector<double> topic_weights;        // P(k | P)
+  std::vector<double> topic_weights;        // P(k | P) (newest step)
   double path_word_perplexity = 0;          // Eq. 7 over the words of the path cells
   std::uint64_t refinement_tokens = 0;
   double refine_seconds = 0, plan_seconds = 0;

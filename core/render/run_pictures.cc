@@ -97,7 +97,7 @@ std::string path_csv(const Exploration& run) {
          "candidates\n";
   for (const StepRecord& r : run.records()) {
     const CellCoord at = g.coord(r.cell), next = g.coord(r.next);
-    out << r.step << ',' << at.col << ',' << at.row << ',' << (r.revisit ? 1 : 0) << ',' << r.labels.size() << ','
+    out << r.step << ',' << at.col << ',' << at.row << ',' << (r.revisit ? 1 : 0) << ',' << r.words << ','
         << next.col << ',' << next.row << ',' << r.refinement_tokens << ',' << r.refine_seconds * 1e3 << ','
         << r.plan_seconds * 1e3 << ',' << r.path_word_perplexity << ",\"";
     for (std::size_t i = 0; i < r.candidates.size(); ++i) {

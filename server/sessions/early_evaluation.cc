@@ -6,9 +6,10 @@
 
 namespace curio::server {
 
-EarlyEvaluation::EarlyEvaluation(const RunSettings& settings, std::shared_ptr<const CellWords> words,
-                                 SessionContext& context)
-    : settings_(settings), words_(std::move(words)), context_(context), recorder_(settings.exploration.steps) {}
+EarlyEvaluation::EarlyEvaluation(std::int64_t session, const RunSettings& settings,
+                                 std::shared_ptr<const CellWords> words, SessionContext& context)
+    : session_(session), settings_(settings), words_(std::move(words)), context_(context),
+      recorder_(settings.exploration.steps) {}
 
 std::shared_ptr<OnceWork<std::vector<TopicLabel>>> EarlyEvaluation::batch_work() {
   if (!batch_)
@@ -26,10 +27,15 @@ void EarlyEvaluation::after_step(const Exploration& run, bool begin_now) {
   const bool first = run.records().size() == 1;
   if (recorder_.after_step(run)) {
     auto [steps, phi] = recorder_.take_last();
-    auto work = std::make_shared<OnceWork<MapLabels>>(
-        [phi = std::move(phi), words = words_, labelling = settings_.labelling, seed = settings_.exploration.seed] {
-          return label_with_frozen_model(phi, *words, labelling, seed);
-        });
+    std::filesystem::path file;
+    if (!context_.scratch_dir.empty())
+      file = context_.scratch_dir /
+             ("session-" + std::to_string(session_) + "-checkpoint-" + std::to_string(steps) + ".labels");
+    auto work = std::make_shared<OnceWork<ParkedLabels>>([phi = std::move(phi), words = words_,
+                                                          labelling = settings_.labelling,
+                                                          seed = settings_.exploration.seed, file = std::move(file)] {
+      return ParkedLabels(label_with_frozen_model(phi, *words, labelling, seed), file);
+    });
     if (begin_now) work->post(context_.workers);
     checkpoints_.emplace_back(steps, std::move(work));
   }
@@ -46,7 +52,7 @@ std::vector<std::pair<std::size_t, MapLabels>> EarlyEvaluation::checkpoint_label
   std::vector<std::pair<std::size_t, MapLabels>> out;
   const auto later = std::find_if(checkpoints_.begin(), checkpoints_.end(),
                                   [steps](const auto& checkpoint) { return checkpoint.first >= steps; });
-  for (auto it = checkpoints_.begin(); it != later; ++it) out.emplace_back(it->first, it->second->take());
+  for (auto it = checkpoints_.begin(); it != later; ++it) out.emplace_back(it->first, it->second->take().take());
   checkpoints_.erase(checkpoints_.begin(), later);
   return out;
 }
@@ -57,7 +63,7 @@ std::optional<MapLabels> EarlyEvaluation::checkpoint_labels_at(std::size_t steps
   if (it == checkpoints_.end()) return std::nullopt;
   const auto work = std::move(it->second);
   checkpoints_.erase(it);
-  return work->take();
+  return work->take().take();
 }
 
 void EarlyEvaluation::cancel() {

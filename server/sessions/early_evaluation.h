@@ -6,7 +6,8 @@
 // the end gives: a labelling depends only on its model, the words, the
 // labelling options and the seed, never on when or on which thread it runs.
 // What the truth and Z_b say of each Z_p is measured when the report is made,
-// so labels uploaded during a run still count.
+// so labels uploaded during a run still count. Until then each Z_p waits in
+// the scratch folder (parked_labels.h), not in memory.
 #pragma once
 
 #include <memory>
@@ -17,13 +18,15 @@
 #include "core/explore/run_parameters.h"
 #include "core/report/checkpoints.h"
 #include "server/sessions/once_work.h"
+#include "server/sessions/parked_labels.h"
 #include "server/sessions/session_context.h"
 
 namespace curio::server {
 
 class EarlyEvaluation {
  public:
-  EarlyEvaluation(const RunSettings& settings, std::shared_ptr<const CellWords> words, SessionContext& context);
+  EarlyEvaluation(std::int64_t session, const RunSettings& settings, std::shared_ptr<const CellWords> words,
+                  SessionContext& context);
   ~EarlyEvaluation() { cancel(); }
 
   // After each step of the run. `begin_now` false while a restart replays the
@@ -42,12 +45,13 @@ class EarlyEvaluation {
  private:
   std::shared_ptr<OnceWork<std::vector<TopicLabel>>> batch_work();
 
+  std::int64_t session_;
   const RunSettings& settings_;
   std::shared_ptr<const CellWords> words_;
   SessionContext& context_;
   CheckpointRecorder recorder_;
   std::shared_ptr<OnceWork<std::vector<TopicLabel>>> batch_;
-  std::vector<std::pair<std::size_t, std::shared_ptr<OnceWork<MapLabels>>>> checkpoints_;
+  std::vector<std::pair<std::size_t, std::shared_ptr<OnceWork<ParkedLabels>>>> checkpoints_;
 };
 
 }  // namespace curio::server

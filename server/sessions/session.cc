@@ -28,7 +28,7 @@ Session::Session(std::int64_t id, const SessionRequest& request, RunSettings set
     : id_(id), map_id_(request.map_id), experiment_(request.experiment), settings_(std::move(settings)),
       words_(std::move(words)), context_(context),
       strand_(boost::asio::make_strand(context.workers.get_executor())), timer_(strand_),
-      run_(std::make_unique<Exploration>(words_, settings_.exploration)), early_(settings_, words_, context),
+      run_(std::make_unique<Exploration>(words_, settings_.exploration)), early_(id, settings_, words_, context),
       started_at_(utc_now()), times_(std::move(times)), period_(settings_.exploration.period) {
   has_truth_ = context_.maps.has_labels(map_id_);  // viewers joining before the first step know what to expect
 }

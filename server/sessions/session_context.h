@@ -26,6 +26,7 @@ struct SessionContext {
   SessionEvents* events = nullptr;    // null: nobody watches
   std::filesystem::path results_dir;  // empty: no results are computed
   std::filesystem::path batch_cache;  // where Z_b is cached (empty: not cached)
+  std::filesystem::path scratch_dir;  // where labellings wait for the report (empty: in memory)
   bool early_evaluation = true;       // begin the results' labellings during the walk
   SessionCounters counters;
   std::atomic<bool> stopping{false};  // the server is shutting down: start no new work

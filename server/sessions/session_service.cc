@@ -40,6 +40,7 @@ SessionService::SessionService(boost::asio::thread_pool& workers, MapSource& map
     : options_(std::move(options)), context_(workers, maps, store) {
   context_.results_dir = options_.results_dir;
   context_.batch_cache = options_.batch_cache;
+  context_.scratch_dir = options_.scratch_dir;
   context_.early_evaluation = options_.early_evaluation;
 }
 

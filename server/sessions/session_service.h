@@ -22,6 +22,7 @@ struct SessionServiceOptions {
   std::size_t max_stored_sessions = 10000;  // in all, ended ones included
   std::filesystem::path results_dir;  // empty: no results
   std::filesystem::path batch_cache;
+  std::filesystem::path scratch_dir;  // where labellings wait for the report (empty: in memory)
   // Z_b and the checkpoints' Z_p begun while the walk goes on (EarlyEvaluation);
   // off, everything is computed once the run ends — the same numbers, later.
   bool early_evaluation = true;

@@ -1,6 +1,7 @@
 // Where a server keeps its data, in one place: the SQLite store, each map's
 // files, each session's and experiment's results, the batch-labelling cache,
-// and a scratch folder for uploads in flight. Everything temporary lives in the
+// and a scratch folder for uploads in flight and the labellings a running
+// session keeps for its report. Everything temporary lives in the
 // scratch folder or ends in ".tmp", and is removed when a server starts.
 #pragma once
 

@@ -124,11 +124,22 @@ TEST(Exploration, StepRecordsCarryTheStream) {
   p.steps = 40;
   p.budget = 3000;
   Exploration e(world.words, p);
-  e.run();
+  // The newest step carries what its viewers are sent: its cell's labels and P(k | P).
+  while (!e.finished()) {
+    const StepRecord& newest = e.step();
+    EXPECT_EQ(newest.labels.size(), world.words->count(newest.cell));
+    EXPECT_EQ(newest.topic_weights.size(), static_cast<std::size_t>(p.model.num_topics));
+    EXPECT_NEAR(std::accumulate(newest.topic_weights.begin(), newest.topic_weights.end(), 0.0), 1.0, 1e-9);
+  }
   ASSERT_EQ(e.records().size(), 40u);
   bool saw_revisit = false;
   for (const auto& r : e.records()) {
-    EXPECT_EQ(r.labels.size(), world.words->count(r.cell));
+    EXPECT_EQ(r.words, world.words->count(r.cell));
+    // An earlier step's live parts are released when the next is taken: a long run
+    // keeps its path table, not a copy of every cell's labels.
+    if (r.step + 1 < e.records().size()) {
+      EXPECT_TRUE(r.labels.empty() && r.topic_weights.empty()) << r.step;
+    }
     EXPECT_GE(r.refinement_tokens, 3000u);
     EXPECT_FALSE(r.candidates.empty());
     double total = 0;
@@ -137,7 +148,6 @@ TEST(Exploration, StepRecordsCarryTheStream) {
       total += c.weight;
     }
     EXPECT_GT(total, 0);
-    EXPECT_NEAR(std::accumulate(r.topic_weights.begin(), r.topic_weights.end(), 0.0), 1.0, 1e-9);
     EXPECT_GE(r.path_word_perplexity, 1.0);
     saw_revisit |= r.revisit;
     if (r.step + 1 < e.records().size()) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/asio/post.hpp>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -190,10 +191,11 @@ TEST_F(ServiceTest, ActionsFromManyThreadsLeaveOneConsistentRun) {
 // change a number: the same session with it on and off writes the same
 // summary.json but for ids and times.
 TEST_F(ServiceTest, EarlyEvaluationChangesNoReportedNumber) {
-  const auto summary_of = [&](bool early, const std::string& folder) {
+  const auto summary_of = [&](bool early, const std::string& folder, bool parked = false) {
     SessionServiceOptions options;
     options.results_dir = dir_ / folder;
     options.batch_cache = dir_ / (folder + "-cache");
+    if (parked) options.scratch_dir = dir_ / (folder + "-scratch");
     options.early_evaluation = early;
     SessionService service(workers_, maps_, options);
     const std::int64_t id = service.create(request(24, 4000, true, 2)).id;
@@ -208,6 +210,43 @@ TEST_F(ServiceTest, EarlyEvaluationChangesNoReportedNumber) {
   const nlohmann::json early = summary_of(true, "early"), late = summary_of(false, "late");
   ASSERT_EQ(early["over_steps"].size(), 8u);  // every checkpoint compared, not only the end
   EXPECT_EQ(early, late) << early.dump(1) << "\n" << late.dump(1);
+  EXPECT_EQ(summary_of(true, "parked", true), late) << "checkpoint labellings read back from the scratch folder";
+}
+
+// While a session runs, the Z_p of each checkpoint it has passed waits for the
+// report in the scratch folder, not in memory (issue #10: a long session's RSS
+// grew by one whole-map labelling per checkpoint), and goes once the report is made.
+TEST_F(ServiceTest, CheckpointLabellingsWaitOnDiskAndGoWithTheReport) {
+  SessionServiceOptions options;
+  options.results_dir = dir_ / "results";
+  options.batch_cache = dir_ / "cache";
+  options.scratch_dir = dir_ / "scratch";
+  SessionService service(workers_, maps_, options);
+  const std::int64_t id = service.create(request(24, 4000, false)).id;  // checkpoints at 3, 6, ..., 24
+  for (std::size_t taken = 1; taken <= 7; ++taken) {
+    service.control(id, SessionAction::kStep);
+    for (int i = 0; i < 4000 && service.info(id).steps_done < taken; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto parked = [&] {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(options.scratch_dir, ec))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::string prefix = "session-" + std::to_string(id) + "-checkpoint-";
+  const std::vector<std::string> expected = {prefix + "3.labels", prefix + "6.labels"};
+  for (int i = 0; i < 4000 && parked() != expected; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_EQ(parked(), expected);
+  service.control(id, SessionAction::kResume);
+  for (int i = 0; i < 4000 && !service.info(id).results_ready && service.info(id).results_error.empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(service.info(id).results_ready) << service.info(id).results_error;
+  EXPECT_TRUE(parked().empty());
+  std::ifstream in(options.results_dir / std::to_string(id) / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["over_steps"].size(), 8u);
 }
 
 TEST(OnceWork, WhoeverComesFirstDoesItOnceAndTheOtherGetsTheResult) {
