@@ -79,6 +79,7 @@ Timing run_once(boost::asio::thread_pool& workers, WorldMap& map, const std::fil
   SessionServiceOptions options;
   options.results_dir = dir / (early ? "early" : "late");
   options.batch_cache = dir / "cache";
+  options.scratch_dir = dir / "scratch";  // as curio-server: checkpoint labellings wait on disk
   options.early_evaluation = early;
   SessionService service(workers, map, options);
   const auto t0 = Clock::now();

@@ -26,7 +26,7 @@ ServerApp::ServerApp(ServerOptions options)
   if (options_.results) {
     sessions.results_dir = folder_.sessions();
     sessions.batch_cache = folder_.cache();
-    sessions.scratch_dir = folder_.scratch() / "sessions";
+    sessions.scratch_dir = folder_.scratch();
   }
   sessions_ = std::make_unique<SessionService>(workers_, *maps_, sessions, session_store_.get());
   events_.add(&stream_);
