@@ -7,17 +7,17 @@
 namespace curio {
 namespace {
 
-constexpr const char* kKind = "curio-map-labels";
-constexpr int kVersion = 1;
+constexpr const char* kMapLabelsKind = "curio-map-labels";
+constexpr int kMapLabelsVersion = 1;
 
-void append_u16(std::vector<unsigned char>& out, std::uint16_t v) {
+void append_label(std::vector<unsigned char>& out, std::uint16_t v) {
   out.push_back(static_cast<unsigned char>(v));
   out.push_back(static_cast<unsigned char>(v >> 8));
 }
 
-std::uint16_t read_u16(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
+std::uint16_t read_label(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
 
-std::size_t payload_bytes(std::size_t words, std::size_t cells, int topics) {
+std::size_t map_labels_bytes(std::size_t words, std::size_t cells, int topics) {
   return 2 * words + 2 * cells + 4 * cells * static_cast<std::size_t>(topics);
 }
 
@@ -25,26 +25,26 @@ std::size_t payload_bytes(std::size_t words, std::size_t cells, int topics) {
 
 void save_map_labels(const std::filesystem::path& path, const MapLabels& labels) {
   CheckedFile f;
-  f.kind = kKind;
-  f.version = kVersion;
+  f.kind = kMapLabelsKind;
+  f.version = kMapLabelsVersion;
   const std::size_t cells = labels.cell_labels.size();
   const std::size_t topics = cells == 0 ? 0 : labels.cell_topic_counts.size() / cells;
   f.fields = {{"words", std::to_string(labels.word_labels.size())},
               {"cells", std::to_string(cells)},
               {"topics", std::to_string(topics)},
               {"token_updates", std::to_string(labels.token_updates)}};
-  f.payload.reserve(payload_bytes(labels.word_labels.size(), cells, static_cast<int>(topics)));
-  for (TopicLabel z : labels.word_labels) append_u16(f.payload, z);
-  for (TopicLabel z : labels.cell_labels) append_u16(f.payload, z);
+  f.payload.reserve(map_labels_bytes(labels.word_labels.size(), cells, static_cast<int>(topics)));
+  for (TopicLabel z : labels.word_labels) append_label(f.payload, z);
+  for (TopicLabel z : labels.cell_labels) append_label(f.payload, z);
   for (std::int32_t n : labels.cell_topic_counts) append_u32(f.payload, static_cast<std::uint32_t>(n));
   save_checked_file(path.string(), f);
 }
 
 MapLabels load_map_labels(const std::filesystem::path& path, std::size_t words, std::size_t cells, int topics) {
-  const std::size_t expected = payload_bytes(words, cells, topics);
+  const std::size_t expected = map_labels_bytes(words, cells, topics);
   CheckedFile f;
   try {
-    f = load_checked_file(path.string(), kKind, kVersion, expected);
+    f = load_checked_file(path.string(), kMapLabelsKind, kMapLabelsVersion, expected);
   } catch (const DataFileError& e) {
     throw DataFileError(path.string() + ": " + e.what());
   }
@@ -61,9 +61,9 @@ MapLabels load_map_labels(const std::filesystem::path& path, std::size_t words, 
   labels.token_updates = static_cast<std::uint64_t>(f.integer_field("token_updates", 0, (1LL << 62)));
   const unsigned char* p = f.payload.data();
   labels.word_labels.resize(words);
-  for (auto& z : labels.word_labels) z = read_u16(p), p += 2;
+  for (auto& z : labels.word_labels) z = read_label(p), p += 2;
   labels.cell_labels.resize(cells);
-  for (auto& z : labels.cell_labels) z = read_u16(p), p += 2;
+  for (auto& z : labels.cell_labels) z = read_label(p), p += 2;
   labels.cell_topic_counts.resize(cells * static_cast<std::size_t>(topics));
   for (auto& n : labels.cell_topic_counts) n = static_cast<std::int32_t>(read_u32(p)), p += 4;
   return labels;
