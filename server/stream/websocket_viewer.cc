@@ -65,8 +65,8 @@ void WebsocketViewer::start(Request upgrade) {
     // then heard of from the hub (its state frame, its results or its close)
     // after a hello that may still show it going on, never cut short.
     const auto last = self->ending_ ? self->ending_() : std::nullopt;
-    self->send_snapshot();
-    if (last) {
+    // A session deleted meanwhile is said goodbye to as gone, not as ended.
+    if (self->send_snapshot() && last) {
       if (!last->empty()) self->queue_.push(std::make_shared<const std::string>(*last));
       // At once, not posted: a frame the hub delivers from now on would repeat what was just queued.
       self->close_now("the session has ended", CloseKind::kEnded);
@@ -75,9 +75,12 @@ void WebsocketViewer::start(Request upgrade) {
   });
 }
 
-void WebsocketViewer::send_snapshot() {
+bool WebsocketViewer::send_snapshot() {
   const std::string snapshot = snapshot_();
-  if (snapshot.empty()) return close("the session no longer exists", CloseKind::kGone);
+  if (snapshot.empty()) {
+    close("the session no longer exists", CloseKind::kGone);
+    return false;
+  }
   queue_.push(std::make_shared<const std::string>("{\"type\":\"hello\",\"session\":" + std::to_string(session_) +
                                                   ",\"seq\":" + std::to_string(hub_.last_sequence(session_)) +
                                                   ",\"data\":" + snapshot + "}"),
@@ -85,6 +88,7 @@ void WebsocketViewer::send_snapshot() {
   if (std::string grid = grid_ ? grid_() : std::string(); !grid.empty())
     queue_.push(std::make_shared<const std::string>(std::move(grid)), FrameRole::kSnapshotPart);
   write_next();
+  return true;
 }
 
 void WebsocketViewer::send_error(const std::string& detail) {

@@ -37,7 +37,8 @@ class WebsocketViewer : public Viewer, public std::enable_shared_from_this<Webso
   void close(const std::string& reason, CloseKind kind) override;
 
  private:
-  void send_snapshot();
+  // Queues a hello (and the label grid); false, with a goodbye, if the session is gone.
+  bool send_snapshot();
   // On the viewer's strand: the goodbye after what is queued; nothing is queued after it.
   void close_now(const std::string& reason, CloseKind kind);
   void send_error(const std::string& detail);
