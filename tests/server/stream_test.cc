@@ -463,6 +463,38 @@ TEST_F(StreamTest, ASessionThatEndsWhileItsHelloIsMadeIsHeardOfFromTheHub) {
   server.stop();
 }
 
+// A session deleted between the upgrade and the hello: no snapshot, and its
+// ending reads as "no results will come". The viewer is let go as gone.
+TEST_F(StreamTest, ASessionDeletedWhileItsViewerJoinsIsGoneNotEnded) {
+  StreamHub hub;
+  static constexpr std::int64_t kSession = 8;
+  const UpgradeHandler endpoint = [&hub](beast::tcp_stream& stream, Request& req) -> std::optional<Response> {
+    auto viewer = std::make_shared<WebsocketViewer>(
+        std::move(stream), hub, kSession, [] { return std::string(); }, WebsocketViewer::Snapshot{},
+        []() -> std::optional<std::string> { return std::string(); });
+    viewer->start(std::move(req));
+    return std::nullopt;
+  };
+  HttpServer server(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(), nullptr, HttpLimits{},
+                    RequestObserver{}, endpoint);
+  server.start();
+  auto c = connect_to(server.port(), kSession);
+  std::vector<nlohmann::json> frames;
+  try {
+    for (;;) frames.push_back(c->read());
+  } catch (const beast::system_error& e) {
+    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
+  }
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0]["type"], "goodbye");
+  EXPECT_EQ(frames[0]["reason"], "the session no longer exists");
+  EXPECT_EQ(c->ws.reason().code, websocket::close_code::going_away);
+  std::promise<void> let_go;
+  hub.when_no_connections([&let_go] { let_go.set_value(); });
+  EXPECT_EQ(let_go.get_future().wait_for(std::chrono::seconds(10)), std::future_status::ready);
+  server.stop();
+}
+
 TEST_F(StreamTest, AForeignOriginIsA403ThatSaysWhy) {
   const int id = create_paused(5);
   beast::tcp_stream s(*io_);
