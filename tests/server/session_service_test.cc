@@ -224,7 +224,15 @@ TEST_F(ServiceTest, CheckpointLabellingsWaitOnDiskAndGoWithTheReport) {
   SessionService service(workers_, maps_, options);
   const std::int64_t id = service.create(request(24, 4000, false)).id;  // checkpoints at 3, 6, ..., 24
   for (std::size_t taken = 1; taken <= 7; ++taken) {
-    service.control(id, SessionAction::kStep);
+    // The step before counts as taken a moment before it lets the next be asked for.
+    for (int i = 0; i < 4000; ++i) {
+      try {
+        service.control(id, SessionAction::kStep);
+        break;
+      } catch (const ServiceError&) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    }
     for (int i = 0; i < 4000 && service.info(id).steps_done < taken; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
