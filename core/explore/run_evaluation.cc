@@ -124,7 +124,7 @@ std::vector<TopicLabel> batch_reference_labels(const std::shared_ptr<const CellW
       if (f.payload.size() == words->num_words() * 2) {
         std::vector<TopicLabel> labels(words->num_words());
         for (std::size_t i = 0; i < labels.size(); ++i)
-          labels[i] = static_cast<TopicLabel>(f.payload[2 * i] | f.payload[2 * i + 1] << 8);
+          labels[i] = read_u16(f.payload.data() + 2 * i);
         return labels;
       }
     } catch (const DataFileError&) {
@@ -139,10 +139,7 @@ std::vector<TopicLabel> batch_reference_labels(const std::shared_ptr<const CellW
     CheckedFile f;
     f.kind = "curio-batch-labels";
     f.fields = {{"words", std::to_string(labels.size())}, {"key", key}};
-    for (TopicLabel z : labels) {
-      f.payload.push_back(static_cast<unsigned char>(z));
-      f.payload.push_back(static_cast<unsigned char>(z >> 8));
-    }
+    for (TopicLabel z : labels) append_u16(f.payload, z);
     save_checked_file(path, f);
   }
   return labels;

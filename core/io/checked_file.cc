@@ -127,6 +127,13 @@ CheckedFile load_checked_file(const std::string& path, const std::string& kind, 
   return read_checked(in, kind, version, max_payload);
 }
 
+void append_u16(std::vector<unsigned char>& out, std::uint16_t v) {
+  out.push_back(static_cast<unsigned char>(v));
+  out.push_back(static_cast<unsigned char>(v >> 8));
+}
+
+std::uint16_t read_u16(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
+
 void append_u32(std::vector<unsigned char>& out, std::uint32_t v) {
   for (int b = 0; b < 4; ++b) out.push_back(static_cast<unsigned char>(v >> (8 * b)));
 }

@@ -44,6 +44,8 @@ CheckedFile load_checked_file(const std::string& path, const std::string& kind, 
                               std::size_t max_payload);
 
 // Little-endian packing helpers for payloads.
+void append_u16(std::vector<unsigned char>& out, std::uint16_t v);
+std::uint16_t read_u16(const unsigned char* p);
 void append_u32(std::vector<unsigned char>& out, std::uint32_t v);
 std::uint32_t read_u32(const unsigned char* p);
 

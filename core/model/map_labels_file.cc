@@ -10,13 +10,6 @@ namespace {
 constexpr const char* kMapLabelsKind = "curio-map-labels";
 constexpr int kMapLabelsVersion = 1;
 
-void append_label(std::vector<unsigned char>& out, std::uint16_t v) {
-  out.push_back(static_cast<unsigned char>(v));
-  out.push_back(static_cast<unsigned char>(v >> 8));
-}
-
-std::uint16_t read_label(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
-
 std::size_t map_labels_bytes(std::size_t words, std::size_t cells, int topics) {
   return 2 * words + 2 * cells + 4 * cells * static_cast<std::size_t>(topics);
 }
@@ -34,8 +27,8 @@ void save_map_labels(const std::filesystem::path& path, const MapLabels& labels)
               {"topics", std::to_string(topics)},
               {"token_updates", std::to_string(labels.token_updates)}};
   f.payload.reserve(map_labels_bytes(labels.word_labels.size(), cells, static_cast<int>(topics)));
-  for (TopicLabel z : labels.word_labels) append_label(f.payload, z);
-  for (TopicLabel z : labels.cell_labels) append_label(f.payload, z);
+  for (TopicLabel z : labels.word_labels) append_u16(f.payload, z);
+  for (TopicLabel z : labels.cell_labels) append_u16(f.payload, z);
   for (std::int32_t n : labels.cell_topic_counts) append_u32(f.payload, static_cast<std::uint32_t>(n));
   save_checked_file(path.string(), f);
 }
@@ -61,9 +54,9 @@ MapLabels load_map_labels(const std::filesystem::path& path, std::size_t words, 
   labels.token_updates = static_cast<std::uint64_t>(f.integer_field("token_updates", 0, (1LL << 62)));
   const unsigned char* p = f.payload.data();
   labels.word_labels.resize(words);
-  for (auto& z : labels.word_labels) z = read_label(p), p += 2;
+  for (auto& z : labels.word_labels) z = read_u16(p), p += 2;
   labels.cell_labels.resize(cells);
-  for (auto& z : labels.cell_labels) z = read_label(p), p += 2;
+  for (auto& z : labels.cell_labels) z = read_u16(p), p += 2;
   labels.cell_topic_counts.resize(cells * static_cast<std::size_t>(topics));
   for (auto& n : labels.cell_topic_counts) n = static_cast<std::int32_t>(read_u32(p)), p += 4;
   return labels;

@@ -175,6 +175,44 @@ class StreamTest : public ::testing::Test {
     c->ws.handshake(host, "/api/sessions/" + std::to_string(session) + "/stream");
     return c;
   }
+  // Every frame until the server closes the stream, which must be a close, not an error.
+  static std::vector<nlohmann::json> frames_until_close(Client& c) {
+    std::vector<nlohmann::json> frames;
+    try {
+      for (;;) frames.push_back(c.read());
+    } catch (const beast::system_error& e) {
+      EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
+    }
+    return frames;
+  }
+  static std::vector<std::string> types_of(const std::vector<nlohmann::json>& frames) {
+    std::vector<std::string> types;
+    for (const auto& f : frames) types.push_back(f["type"]);
+    return types;
+  }
+  // A server whose streams are each one WebsocketViewer of `session` on `hub`
+  // with these callbacks, so that a race with the session can be made
+  // deterministic. Viewers leave their hub in their destructors: call
+  // expect_viewers_let_go(hub) before the hub goes.
+  std::unique_ptr<HttpServer> serve_viewers(StreamHub& hub, std::int64_t session, WebsocketViewer::Snapshot snapshot,
+                                            WebsocketViewer::Ending ending) {
+    const UpgradeHandler endpoint = [&hub, session, snapshot, ending](beast::tcp_stream& stream,
+                                                                      Request& req) -> std::optional<Response> {
+      auto viewer = std::make_shared<WebsocketViewer>(std::move(stream), hub, session, snapshot,
+                                                      WebsocketViewer::Snapshot{}, ending);
+      viewer->start(std::move(req));
+      return std::nullopt;
+    };
+    auto server = std::make_unique<HttpServer>(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0),
+                                               app_->router(), nullptr, HttpLimits{}, RequestObserver{}, endpoint);
+    server->start();
+    return server;
+  }
+  static void expect_viewers_let_go(StreamHub& hub) {
+    std::promise<void> let_go;
+    hub.when_no_connections([&let_go] { let_go.set_value(); });
+    EXPECT_EQ(let_go.get_future().wait_for(std::chrono::seconds(10)), std::future_status::ready);
+  }
 
   std::filesystem::path dir_;
   // Before the app goes: handlers still queued own viewers, whose destructors leave the app's hub
@@ -370,17 +408,8 @@ TEST_F(StreamTest, AViewerOfAFinishedSessionGetsItsHelloResultsAndANormalClose) 
   auto live = connect(id);  // watching while it runs: the results end its stream too
   EXPECT_EQ(live->read()["type"], "hello");
   app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/start"));
-  const auto read_to_close = [](Client& c) {
-    std::vector<std::string> types;
-    try {
-      for (;;) types.push_back(c.read()["type"]);
-    } catch (const beast::system_error& e) {
-      EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
-    }
-    EXPECT_EQ(c.ws.reason().code, websocket::close_code::normal);
-    return types;
-  };
-  const auto seen = read_to_close(*live);
+  const auto seen = types_of(frames_until_close(*live));
+  EXPECT_EQ(live->ws.reason().code, websocket::close_code::normal);
   ASSERT_GE(seen.size(), 3u);
   EXPECT_EQ(seen[seen.size() - 2], "results");
   EXPECT_EQ(seen.back(), "goodbye");
@@ -388,16 +417,9 @@ TEST_F(StreamTest, AViewerOfAFinishedSessionGetsItsHelloResultsAndANormalClose) 
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   // Joining afterwards: before, a hello and then silence on an open socket.
   auto late = connect(id);
-  std::vector<nlohmann::json> frames;
-  try {
-    for (;;) frames.push_back(late->read());
-  } catch (const beast::system_error& e) {
-    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
-  }
+  const auto frames = frames_until_close(*late);
   EXPECT_EQ(late->ws.reason().code, websocket::close_code::normal);
-  std::vector<std::string> types;
-  for (const auto& f : frames) types.push_back(f["type"]);
-  EXPECT_EQ(types, (std::vector<std::string>{"hello", "grid", "results", "goodbye"}));
+  EXPECT_EQ(types_of(frames), (std::vector<std::string>{"hello", "grid", "results", "goodbye"}));
   ASSERT_EQ(frames.size(), 4u);
   EXPECT_EQ(frames[0]["data"]["state"], "finished");
   EXPECT_EQ(frames[2]["data"]["source"]["session"], id);
@@ -411,12 +433,7 @@ TEST_F(StreamTest, AViewerOfASessionStoppedBeforeItsFirstStepIsClosedNormally) {
   EXPECT_EQ(live->read()["type"], "hello");
   app_->router().handle(request(http::verb::post, "/api/sessions/" + std::to_string(id) + "/stop"));
   // Before: the "finished" state frame, then an open socket for ever (no results come).
-  std::vector<std::string> types;
-  try {
-    for (;;) types.push_back(live->read()["type"]);
-  } catch (const beast::system_error& e) {
-    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
-  }
+  const auto types = types_of(frames_until_close(*live));
   EXPECT_EQ(live->ws.reason().code, websocket::close_code::normal);
   EXPECT_EQ(types, (std::vector<std::string>{"state", "goodbye"}));
 }
@@ -428,71 +445,39 @@ TEST_F(StreamTest, AViewerOfASessionStoppedBeforeItsFirstStepIsClosedNormally) {
 // from the hub, as the session's strand sends them.
 TEST_F(StreamTest, ASessionThatEndsWhileItsHelloIsMadeIsHeardOfFromTheHub) {
   StreamHub hub;
-  static constexpr std::int64_t kSession = 7;
+  constexpr std::int64_t kSession = 7;
   std::atomic<bool> ended{false};
-  const UpgradeHandler endpoint = [&hub, &ended](beast::tcp_stream& stream, Request& req) -> std::optional<Response> {
-    auto viewer = std::make_shared<WebsocketViewer>(
-        std::move(stream), hub, kSession,
-        [&ended] {
-          ended = true;  // the stop's state change, synchronous in the request that asks for it
-          return std::string(R"({"state":"created"})");
-        },
-        WebsocketViewer::Snapshot{},
-        [&ended]() -> std::optional<std::string> { return ended ? std::optional<std::string>("") : std::nullopt; });
-    viewer->start(std::move(req));
-    return std::nullopt;
-  };
-  HttpServer server(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(), nullptr, HttpLimits{},
-                    RequestObserver{}, endpoint);
-  server.start();
-  auto c = connect_to(server.port(), kSession);
+  const auto server = serve_viewers(
+      hub, kSession,
+      [&ended] {
+        ended = true;  // the stop's state change, synchronous in the request that asks for it
+        return std::string(R"({"state":"created"})");
+      },
+      [&ended]() -> std::optional<std::string> { return ended ? std::optional<std::string>("") : std::nullopt; });
+  auto c = connect_to(server->port(), kSession);
   EXPECT_EQ(c->read()["type"], "hello");
   hub.publish(kSession, "state", R"({"state":"stopped"})");
   hub.close_session(kSession, "the session has ended", CloseKind::kEnded);
-  std::vector<std::string> types;
-  try {
-    for (;;) types.push_back(c->read()["type"]);
-  } catch (const beast::system_error& e) {
-    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
-  }
-  EXPECT_EQ(types, (std::vector<std::string>{"state", "goodbye"}));
-  // The viewer leaves the hub in its destructor: the hub must outlive it.
-  std::promise<void> let_go;
-  hub.when_no_connections([&let_go] { let_go.set_value(); });
-  EXPECT_EQ(let_go.get_future().wait_for(std::chrono::seconds(10)), std::future_status::ready);
-  server.stop();
+  EXPECT_EQ(types_of(frames_until_close(*c)), (std::vector<std::string>{"state", "goodbye"}));
+  expect_viewers_let_go(hub);
+  server->stop();
 }
 
 // A session deleted between the upgrade and the hello: no snapshot, and its
 // ending reads as "no results will come". The viewer is let go as gone.
 TEST_F(StreamTest, ASessionDeletedWhileItsViewerJoinsIsGoneNotEnded) {
   StreamHub hub;
-  static constexpr std::int64_t kSession = 8;
-  const UpgradeHandler endpoint = [&hub](beast::tcp_stream& stream, Request& req) -> std::optional<Response> {
-    auto viewer = std::make_shared<WebsocketViewer>(
-        std::move(stream), hub, kSession, [] { return std::string(); }, WebsocketViewer::Snapshot{},
-        []() -> std::optional<std::string> { return std::string(); });
-    viewer->start(std::move(req));
-    return std::nullopt;
-  };
-  HttpServer server(*io_, tcp::endpoint(net::ip::make_address("127.0.0.1"), 0), app_->router(), nullptr, HttpLimits{},
-                    RequestObserver{}, endpoint);
-  server.start();
-  auto c = connect_to(server.port(), kSession);
-  std::vector<nlohmann::json> frames;
-  try {
-    for (;;) frames.push_back(c->read());
-  } catch (const beast::system_error& e) {
-    EXPECT_EQ(e.code(), websocket::error::closed) << e.code().message();
-  }
+  constexpr std::int64_t kSession = 8;
+  const auto server = serve_viewers(
+      hub, kSession, [] { return std::string(); }, []() -> std::optional<std::string> { return std::string(); });
+  auto c = connect_to(server->port(), kSession);
+  const auto frames = frames_until_close(*c);
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0]["type"], "goodbye");
   EXPECT_EQ(frames[0]["reason"], "the session no longer exists");
   EXPECT_EQ(c->ws.reason().code, websocket::close_code::going_away);
-  std::promise<void> let_go;
-  hub.when_no_connections([&let_go] { let_go.set_value(); });
-  EXPECT_EQ(let_go.get_future().wait_for(std::chrono::seconds(10)), std::future_status::ready);
-  server.stop();
+  expect_viewers_let_go(hub);
+  server->stop();
 }
 
 TEST_F(StreamTest, AForeignOriginIsA403ThatSaysWhy) {
