@@ -16,6 +16,14 @@ option(CURIO_WERROR "Treat warnings in project code as errors" ON)
 # Sanitizer builds (scripts/sanitize.sh): "address,undefined" or "thread".
 set(CURIO_SANITIZE "" CACHE STRING "Sanitizers to build everything with (e.g. address,undefined or thread)")
 option(CURIO_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+# Unity builds (16 files a unit) compile a clean tree in well under half the time (a Release
+# build on 2 cores: 299 s against 724 s, docs/fuzzing.md), which CI and a fresh machine need;
+# after an edit the whole unit of the file recompiles, so when iterating on one file
+# -DCURIO_UNITY_BUILD=OFF may be quicker. The sampler kernels, built with their own -m flags,
+# are never merged (CMake leaves files with COMPILE_OPTIONS out of units).
+option(CURIO_UNITY_BUILD "Compile 16 source files a unit" ON)
+set(CMAKE_UNITY_BUILD ${CURIO_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
 
 # Project code is warning-clean; -ffp-contract=off keeps float results identical
 # between the portable and the vectorised sampler kernels (no FMA fusion).

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Every test: install (with Chromium for the browser tests and clang for the
 # sanitizers), the pinned npm packages (playwright-core), fetch the test imagery,
-# build, run the whole CTest suite, then the bounded sanitizer stage: the fuzz
-# targets and server_test under ASan+UBSan in build-asan/ (scripts/sanitize.sh ci;
-# the whole suite under sanitizers is scripts/sanitize.sh asan|tsan, by hand).
+# build, run the whole CTest suite, then the sanitizer stage (scripts/sanitize.sh ci):
+# the fuzz targets, bounded in time, and the whole suite again under ASan+UBSan in
+# build-asan/, then the concurrent parts under TSan in build-tsan/.
 # Benchmarks are built (so they keep compiling) but not run; see README
 # "Performance". Browser screenshots land in build/web-artifacts/.
 # With --image, also the container image's build and smoke test

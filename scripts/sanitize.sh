@@ -1,38 +1,37 @@
 #!/usr/bin/env bash
 # The suite under sanitizers, with clang, each in a build folder of its own:
-#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite
-#                              (the shell and browser tests drive ASan binaries too), plus the
-#                              fuzz targets (CURIO_FUZZ_SECONDS each, default 30)
-#   scripts/sanitize.sh ci     what scripts/run-tests.sh (CI) runs, about 13 minutes on 2 cores
-#                              (docs/fuzzing.md): under ASan + UBSan every regression input and
-#                              seed replayed, each fuzzer for CURIO_FUZZ_SECONDS (default 30),
-#                              then every GoogleTest binary; then the tsan part
+#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite: each
+#                              fuzz target replays its regression inputs and seeds and fuzzes for
+#                              CURIO_FUZZ_SECONDS (default 30); then every other test, GoogleTest
+#                              and the shell, browser, client and fault tests (which then drive the
+#                              ASan builds of curio, curio-server and curio-load)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the concurrent parts: sessions, viewers, the
 #                              scheduler, results and shutdown (server_test), experiments
 #                              (experiment_test) and the refiner (core_model_test)
+#   scripts/sanitize.sh ci     asan, then tsan: the last step of scripts/run-tests.sh (CI); its
+#                              time is in docs/fuzzing.md
 # Any report fails the run. Run scripts/install-deps.sh --test first (clang is in it).
-# Unity builds (16 files a unit) halve the compile time; they also refuse two
-# same-named helpers in one folder's anonymous namespaces, which a normal build
-# cannot see: name such helpers for what they do.
+# Like every build, these are unity builds (CURIO_UNITY_BUILD): they refuse two
+# same-named helpers in one folder's anonymous namespaces, which a build of one
+# file a unit cannot see: name such helpers for what they do.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-kind=${1:?usage: scripts/sanitize.sh asan|ci|tsan}
+kind=${1:?usage: scripts/sanitize.sh asan|tsan|ci}
 jobs=$(nproc)
 export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer TSAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 # Line tables are all a report needs: full debug info costs a third more compile time.
 flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
-       -DCMAKE_CXX_COMPILER=clang++ -DCURIO_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16)
-# Every GoogleTest binary (tests/CMakeLists.txt labels each test with its binary's name).
-units=(core_grid_test core_simd_test core_model_test core_world_test core_eval_test core_words_test core_explore_test
-       remote_test server_test experiment_test)
-units_label="^($(IFS='|'; echo "${units[*]}"))\$"
-asan_build() {
+       -DCMAKE_CXX_COMPILER=clang++ -DCURIO_BUILD_BENCH=OFF)
+asan_run() {
   cmake -S . -B build-asan -G Ninja "${flags[@]}" -DCURIO_SANITIZE=address,undefined -DCURIO_FUZZ=ON \
     -DCURIO_FUZZ_SECONDS="${CURIO_FUZZ_SECONDS:-30}"
-  cmake --build build-asan --parallel "$jobs" "$@"
+  cmake --build build-asan --parallel "$jobs"
   # Leaks are reported at exit; Chromium's own processes are not ours to check.
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --test-dir build-asan --output-on-failure --parallel "$jobs" -L '^fuzz$'
+  # After the fuzzers, which take a core each: some of these tests read the clock.
+  ctest --test-dir build-asan --output-on-failure --parallel "$jobs" --timeout 1200 -LE '^fuzz$'
 }
 tsan_run() {
   cmake -S . -B build-tsan -G Ninja "${flags[@]}" -DCURIO_SANITIZE=thread
@@ -43,19 +42,8 @@ tsan_run() {
   ctest --test-dir build-tsan --output-on-failure --parallel "$jobs" --timeout 1200 -R '^(RealtimeRefiner|ContinuousRefiner)\.'
 }
 case "$kind" in
-  asan)
-    asan_build
-    ctest --test-dir build-asan --output-on-failure --parallel "$jobs" --timeout 1200
-    ;;
-  ci)
-    fuzzers=(fuzz_request_target fuzz_http_request fuzz_api_bodies fuzz_viewer_message fuzz_image_decode
-             fuzz_model_file)
-    asan_build --target "${fuzzers[@]}" "${units[@]}"
-    ctest --test-dir build-asan --output-on-failure --parallel "$jobs" -L '^fuzz$'
-    # After the fuzzers, which take a core each: some of these tests read the clock.
-    ctest --test-dir build-asan --output-on-failure --parallel "$jobs" --timeout 600 -L "$units_label"
-    tsan_run
-    ;;
+  asan) asan_run ;;
   tsan) tsan_run ;;
-  *) echo "usage: scripts/sanitize.sh asan|ci|tsan" >&2; exit 2 ;;
+  ci) asan_run; tsan_run ;;
+  *) echo "usage: scripts/sanitize.sh asan|tsan|ci" >&2; exit 2 ;;
 esac

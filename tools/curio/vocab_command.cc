@@ -17,7 +17,8 @@ std::vector<cv::Mat> load_images(const std::vector<std::string>& paths) {
 
 std::string provenance(const std::vector<std::string>& paths, const std::string& how) {
   std::string s = how + " on";
-  for (const auto& p : paths) s += " " + p.substr(p.find_last_of('/') + 1);
+  // Appended in place: GCC 12 at -O3 misreads `" " + std::string&&` (a false -Wrestrict, its bug 105329).
+  for (const auto& p : paths) s.append(" ").append(p, p.find_last_of('/') + 1);
   return s;
 }
 
