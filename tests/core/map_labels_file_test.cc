@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/io/checked_file.h"
+#include "tests/lib/test_folder.h"
 
 namespace curio {
 namespace {
@@ -22,12 +23,7 @@ MapLabels some_labels(std::size_t words, std::size_t cells, int topics) {
 
 class MapLabelsFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) / ("map-labels-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  testing::TestFolder dir_{"map-labels"};
 };
 
 TEST_F(MapLabelsFile, ComesBackBitForBit) {

@@ -6,6 +6,8 @@
 
 #include <fstream>
 
+#include "tests/lib/test_folder.h"
+
 namespace curio::server {
 namespace {
 
@@ -20,12 +22,7 @@ MapLabels labels_of(std::size_t words) {
 
 class ParkedLabelsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) / ("parked-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  testing::TestFolder dir_{"parked"};
 };
 
 TEST_F(ParkedLabelsTest, ComeBackWholeAndLeaveNoFile) {
@@ -49,7 +46,6 @@ TEST_F(ParkedLabelsTest, ComeBackWholeAndLeaveNoFile) {
 
 TEST_F(ParkedLabelsTest, StayInMemoryWhenTheyCannotBeWritten) {
   // A file where the folder should be: unwritable even for root (as a full disk is).
-  std::filesystem::create_directories(dir_);
   std::ofstream(dir_ / "not-a-folder") << "x";
   ParkedLabels parked(labels_of(100), dir_ / "not-a-folder" / "session-1-checkpoint-3.labels");
   EXPECT_FALSE(parked.on_disk());
