@@ -6,6 +6,7 @@
 
 #include "core/model/batch_learning.h"
 #include "tests/core/test_worlds.h"
+#include "tests/lib/test_folder.h"
 
 namespace curio {
 namespace {
@@ -52,7 +53,8 @@ TEST(ModelFile, ExportedCountsMatchTheModel) {
 
 TEST(ModelFile, SavesAndLoadsFiles) {
   const TopicWordModel m = learned_model();
-  const std::string path = ::testing::TempDir() + "/model.curio";
+  const testing::TestFolder dir("model-file");
+  const std::string path = dir / "model.curio";
   save_model_file(path, m);
   EXPECT_EQ(load_model_file(path), m);
   EXPECT_THROW(load_model_file(path + ".missing"), ModelFileError);

@@ -15,6 +15,7 @@
 #include "core/world/texture_mosaic.h"
 #include "tests/core/test_data.h"
 #include "tests/core/test_kernels.h"
+#include "tests/lib/test_folder.h"
 
 namespace curio::features {
 namespace {
@@ -40,7 +41,8 @@ TEST(Dictionaries, CommittedDictionariesHaveThePapersSizes) {
 }
 
 TEST(Dictionaries, RoundTripAndRejectCorruption) {
-  const std::string path = ::testing::TempDir() + "/t.dict";
+  const testing::TestFolder dir("dictionary");
+  const std::string path = dir / "t.dict";
   save_texton_dictionary(path, dicts().textons);
   const TextonDictionary back = load_texton_dictionary(path);
   EXPECT_EQ(back.centres, dicts().textons.centres);

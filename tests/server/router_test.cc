@@ -10,6 +10,7 @@
 #include "server/http/static_files.h"
 #include "server/http/url.h"
 #include "server/store/database.h"
+#include "tests/lib/test_folder.h"
 
 namespace curio::server {
 namespace {
@@ -141,19 +142,21 @@ TEST(UrlDecode, HandlesEscapesAndMalformedInput) {
   EXPECT_EQ(url_decode("%zz"), "%zz");
 }
 
+// The root sits inside a folder of the test's own, with a secret beside it
+// that no request may reach. Each test runs in its own process, in parallel
+// with the others, so the folder is per process (it was once one shared
+// "static-root", which a parallel test's SetUp emptied under this one).
 class StaticFilesTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = std::filesystem::path(::testing::TempDir()) / "static-root";
-    std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_ / "js");
     std::ofstream(root_ / "index.html") << "<h1>hi</h1>";
     std::ofstream(root_ / "js" / "app.js") << "let x = 1;";
-    std::ofstream(root_.parent_path() / "secret.txt") << "TOP-SECRET-CONTENT";
-    std::filesystem::remove(root_ / "link");
-    std::filesystem::create_symlink(root_.parent_path() / "secret.txt", root_ / "link");
+    std::ofstream(dir_ / "secret.txt") << "TOP-SECRET-CONTENT";
+    std::filesystem::create_symlink(dir_ / "secret.txt", root_ / "link");
   }
-  std::filesystem::path root_;
+  testing::TestFolder dir_{"static-files"};
+  std::filesystem::path root_ = dir_ / "root";
 };
 
 TEST_F(StaticFilesTest, ServesFilesWithTheirTypes) {
@@ -167,8 +170,7 @@ TEST_F(StaticFilesTest, ServesFilesWithTheirTypes) {
 }
 
 TEST(Downloads, AreTypedByExtensionAndNamedForSaving) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("downloads-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const testing::TestFolder dir("downloads");
   std::ofstream(dir / "runs.csv") << "job,map\n";
   const Response csv = file_download(dir / "runs.csv", "experiment-3-runs.csv");
   EXPECT_EQ(csv.body(), "job,map\n");
@@ -178,7 +180,6 @@ TEST(Downloads, AreTypedByExtensionAndNamedForSaving) {
            {"summary.json", "application/json"}, {"labelling.png", "image/png"}, {"results.zip", "application/zip"},
            {"model.curio", "application/octet-stream"}, {"index.html", "text/html; charset=utf-8"}})
     EXPECT_EQ(media_type_of(name), type) << name;
-  std::filesystem::remove_all(dir);
 }
 
 TEST_F(StaticFilesTest, NeverEscapesTheRoot) {
