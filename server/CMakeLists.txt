@@ -21,6 +21,7 @@ add_library(curio_server_lib
   sessions/session_results.cc
   sessions/early_evaluation.cc
   sessions/parked_labels.cc
+  sessions/run_view_file.cc
   sessions/session_service.cc
   experiments/experiment_request.cc
   experiments/experiment_state.cc

@@ -47,7 +47,7 @@ function(curio_server_test name)
 endfunction()
 curio_server_test(server_test server/router_test.cc server/map_service_test.cc server/loopback_test.cc
   server/session_routes_test.cc server/session_service_test.cc server/stream_test.cc server/hardening_test.cc
-  server/store_test.cc server/session_api_test.cc server/parked_labels_test.cc)
+  server/store_test.cc server/session_api_test.cc server/parked_labels_test.cc server/run_view_file_test.cc)
 curio_server_test(experiment_test server/experiment_request_test.cc server/experiment_routes_test.cc
   server/experiment_stream_test.cc)
 

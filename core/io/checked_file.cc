@@ -10,6 +10,7 @@
 #include <istream>
 #include <ostream>
 #include <sstream>
+#include <utility>
 
 namespace curio {
 namespace {
@@ -141,6 +142,65 @@ void append_u32(std::vector<unsigned char>& out, std::uint32_t v) {
 std::uint32_t read_u32(const unsigned char* p) {
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
          static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+void append_u64(std::vector<unsigned char>& out, std::uint64_t v) {
+  for (int b = 0; b < 8; ++b) out.push_back(static_cast<unsigned char>(v >> (8 * b)));
+}
+
+void append_f64(std::vector<unsigned char>& out, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  append_u64(out, bits);
+}
+
+void append_text(std::vector<unsigned char>& out, const std::string& text) {
+  append_u32(out, static_cast<std::uint32_t>(text.size()));
+  out.insert(out.end(), text.begin(), text.end());
+}
+
+PayloadReader::PayloadReader(const std::vector<unsigned char>& payload, std::string kind)
+    : payload_(payload), kind_(std::move(kind)) {}
+
+void PayloadReader::fail(const std::string& what) const { throw DataFileError(kind_ + " file: " + what); }
+
+const unsigned char* PayloadReader::take(std::size_t n) {
+  if (n > payload_.size() - at_)
+    fail("payload ends at byte " + std::to_string(payload_.size()) + " inside a record (truncated or corrupt)");
+  const unsigned char* p = payload_.data() + at_;
+  at_ += n;
+  return p;
+}
+
+std::uint8_t PayloadReader::u8() { return *take(1); }
+std::uint16_t PayloadReader::u16() { return read_u16(take(2)); }
+std::uint32_t PayloadReader::u32() { return read_u32(take(4)); }
+
+std::uint64_t PayloadReader::u64() {
+  const unsigned char* p = take(8);
+  std::uint64_t v = 0;
+  for (int b = 7; b >= 0; --b) v = v << 8 | p[b];
+  return v;
+}
+
+double PayloadReader::f64() {
+  const std::uint64_t bits = u64();
+  double v = 0;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+std::string PayloadReader::text() {
+  const std::size_t n = count(1);
+  const unsigned char* p = take(n);
+  return std::string(reinterpret_cast<const char*>(p), n);
+}
+
+std::size_t PayloadReader::count(std::size_t min_item_bytes) {
+  const std::size_t n = u32();
+  if (min_item_bytes > 0 && n > (payload_.size() - at_) / min_item_bytes)
+    fail("a count of " + std::to_string(n) + " items exceeds what is left of the payload (corrupt)");
+  return n;
 }
 
 }  // namespace curio

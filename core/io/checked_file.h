@@ -48,5 +48,36 @@ void append_u16(std::vector<unsigned char>& out, std::uint16_t v);
 std::uint16_t read_u16(const unsigned char* p);
 void append_u32(std::vector<unsigned char>& out, std::uint32_t v);
 std::uint32_t read_u32(const unsigned char* p);
+void append_u64(std::vector<unsigned char>& out, std::uint64_t v);
+void append_f64(std::vector<unsigned char>& out, double v);  // its bits: exact, NaN and infinities too
+// A u32 byte count, then the bytes.
+void append_text(std::vector<unsigned char>& out, const std::string& text);
+
+// Reads a payload of variable-length records front to back. Every read is
+// checked against what is left, and every count before anything is allocated
+// for it, so a corrupt or hostile file ends in DataFileError, never in a read
+// past the end or an allocation of what the count claims.
+class PayloadReader {
+ public:
+  PayloadReader(const std::vector<unsigned char>& payload, std::string kind);
+  std::uint8_t u8();
+  std::uint16_t u16();
+  std::uint32_t u32();
+  std::uint64_t u64();
+  double f64();
+  std::string text();
+  // A u32 count of items that each take at least `min_item_bytes` of what is left.
+  std::size_t count(std::size_t min_item_bytes);
+  bool at_end() const { return at_ == payload_.size(); }
+  // Throws DataFileError "<kind> file: <what>".
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  const unsigned char* take(std::size_t n);
+
+  const std::vector<unsigned char>& payload_;
+  std::string kind_;
+  std::size_t at_ = 0;
+};
 
 }  // namespace curio

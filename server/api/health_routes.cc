@@ -41,6 +41,9 @@ void add_health_routes(Router& router, MapCatalog& maps, SessionService& session
     metric(out, "curio_session_steps_total", "Steps taken by all sessions.", "counter", static_cast<double>(s.steps));
     metric(out, "curio_session_late_steps_total", "Steps that ended after their slot (due time plus period).",
            "counter", static_cast<double>(s.late_steps));
+    metric(out, "curio_session_replayed_steps_total",
+           "Steps run again since the start to rebuild stored sessions (ended ones with results are not).", "counter",
+           static_cast<double>(s.replayed_steps));
     if (hub) {
       metric(out, "curio_viewers", "Open stream viewers.", "gauge", static_cast<double>(hub->viewers()));
       metric(out, "curio_dropped_frames_total", "Frames slow viewers missed.", "counter", static_cast<double>(hub->dropped()));

@@ -5,6 +5,7 @@
 #include "core/model/perplexity.h"
 #include "server/errors/service_error.h"
 #include "server/log/logger.h"
+#include "server/sessions/run_view_file.h"
 #include "server/sessions/session_results.h"
 
 namespace curio::server {
@@ -30,7 +31,7 @@ Session::Session(std::int64_t id, const SessionRequest& request, RunSettings set
       strand_(boost::asio::make_strand(context.workers.get_executor())), timer_(strand_),
       run_(std::make_unique<Exploration>(words_, settings_.exploration)), early_(id, settings_, words_, context),
       started_at_(utc_now()), times_(std::move(times)), period_(settings_.exploration.period) {
-  has_truth_ = context_.maps.has_labels(map_id_);  // viewers joining before the first step know what to expect
+  run_view_.has_truth = context_.maps.has_labels(map_id_);  // viewers joining before the first step know what to expect
 }
 
 void Session::on_strand(std::function<void(Session&)> work) {
@@ -157,15 +158,15 @@ StepView Session::observe(const StepRecord& record, bool live) {
     seen.push_back({grid.coord(c.cell), record.step, c.perplexity, view.word_perplexity.back(), view.topic_perplexity.back()});
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  has_truth_ = truth_ != nullptr;
-  path_.push_back(record.cell);
+  run_view_.has_truth = truth_ != nullptr;
+  run_view_.path.push_back(record.cell);
   if (live) {
-    label_grid_ = std::move(live_view.label_grid);
-    cell_topics_ = std::move(live_view.cell_topics);
-    topic_colours_ = view.topic_colours;
+    run_view_.label_grid = std::move(live_view.label_grid);
+    run_view_.cell_topics = std::move(live_view.cell_topics);
+    run_view_.topic_colours = view.topic_colours;
   }
-  for (std::size_t i = 0; i < seen.size(); ++i) seen_[record.candidates[i].cell] = seen[i];
-  history_.push_back({record.step, grid.coord(record.cell), record.path_word_perplexity, view.online_vs_truth});
+  for (std::size_t i = 0; i < seen.size(); ++i) run_view_.seen[record.candidates[i].cell] = seen[i];
+  run_view_.history.push_back({record.step, grid.coord(record.cell), record.path_word_perplexity, view.online_vs_truth});
   return view;
 }
 
@@ -199,21 +200,21 @@ void Session::take_step(bool scheduled) {
     // A period of 0 asks for no schedule at all (as fast as possible): never late.
     const auto slot_end = due_ + period_;
     if (scheduled && failure.empty() && period_.count() > 0 && now > slot_end + late_tolerance(period_)) {
-      ++late_steps_;
+      ++run_view_.late_steps;
       ++context_.counters.late;
     }
     if (scheduled && slot_end > now) next = slot_end - now;
-    view.late_steps = late_steps_;
+    view.late_steps = run_view_.late_steps;
     if (!failure.empty()) {
       state_ = SessionState::kFailed;
       error_ = failure;
     } else {
-      last_step_ = view;
+      run_view_.last_step = view;
       if (finished) state_ = SessionState::kFinished;
     }
     note_times_locked();
     running = state_ == SessionState::kRunning && !deleted_;
-    grid = label_grid_;
+    grid = run_view_.label_grid;
   }
   if (failure.empty()) {
     ++context_.counters.steps;
@@ -251,6 +252,10 @@ void Session::compute_results() {
                    .earlier_checkpoint_labels = early_.checkpoint_labels_before(taken),
                    .final_labels = [this, taken] { return early_.checkpoint_labels_at(taken); }};
     const RunReport report = write_session_results(run, context_, results_dir());
+    // Ended: what it shows is final. Kept before the results are announced, so
+    // a session with results ready has its view on disk (if the disk took it).
+    const bool ended = has_ended(state());
+    if (ended) keep_run_view();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       results_ready_ = true;
@@ -259,7 +264,7 @@ void Session::compute_results() {
     if (context_.events) context_.events->results(id_, map_id_, &report, "");
     // Ended, and its results are on disk: the model is not needed again (the
     // view viewers and cell queries read stays), so a stored session costs disk.
-    if (has_ended(state())) run_.reset();
+    if (ended) run_.reset();
   } catch (const std::exception& e) {
     const std::string why = std::string("results could not be computed: ") + e.what();
     log_error("sessions", "session " + std::to_string(id_) + ": " + why);
@@ -269,6 +274,41 @@ void Session::compute_results() {
     }
     if (context_.events) context_.events->results(id_, map_id_, nullptr, why);
   }
+}
+
+void Session::keep_run_view() {
+  // On the strand, the only writer of run_view_: reading it needs no lock, and
+  // readers are not held up while the file is written.
+  try {
+    save_run_view(run_view_file(results_dir()), id_, words_->grid(), run_view_);
+  } catch (const std::exception& e) {
+    log_warn("sessions", "session " + std::to_string(id_) + ": its view could not be kept, a restart will replay it: " +
+                             e.what());
+  }
+}
+
+bool Session::restore_kept_view(std::size_t steps, SessionState state, const std::string& error) {
+  if (!has_ended(state) || steps == 0 || context_.results_dir.empty()) return false;
+  std::error_code ec;
+  const std::filesystem::path file = run_view_file(results_dir());
+  if (!std::filesystem::exists(results_dir() / "summary.json", ec) || !std::filesystem::exists(file, ec)) return false;
+  RunView kept;
+  try {
+    kept = load_run_view(file, id_, words_->grid(), steps);
+  } catch (const std::exception& e) {
+    log_warn("sessions", "session " + std::to_string(id_) + ": its kept view cannot be read, so it is replayed: " + e.what());
+    return false;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    run_view_ = std::move(kept);
+    steps_done_ = steps;
+    state_ = state;
+    error_ = error;
+    results_ready_ = true;
+  }
+  run_.reset();
+  return true;
 }
 
 void Session::persist() {
@@ -310,11 +350,14 @@ void Session::replay(std::size_t steps, SessionState state, const std::string& e
       const std::function<void()>& f;
       ~Done() { f(); }
     } signal{done};
+    // An ended session with its results shows what it kept; only the rest are run again.
+    if (s.restore_kept_view(steps, state, error)) return;
     std::optional<StepView> last;
     try {
       for (std::size_t i = 0; i < steps && !s.run_->finished(); ++i) {
         last = s.observe(s.run_->step(), i + kReplayedLiveSteps >= steps);
         s.early_.after_step(*s.run_, /*begin_now=*/false);
+        ++s.context_.counters.replayed_steps;
       }
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(s.mutex_);
@@ -325,7 +368,7 @@ void Session::replay(std::size_t steps, SessionState state, const std::string& e
     {
       std::lock_guard<std::mutex> lock(s.mutex_);
       s.steps_done_ = s.run_->records().size();
-      s.last_step_ = last;
+      s.run_view_.last_step = last;
       s.state_ = state == SessionState::kRunning ? SessionState::kInterrupted : state;
       s.error_ = error;
       std::error_code ec;
@@ -334,7 +377,12 @@ void Session::replay(std::size_t steps, SessionState state, const std::string& e
     s.persist();
     // Ended with its results missing (a crash while they were written): they are computed again.
     if (s.state() == SessionState::kFinished) s.compute_results();
-    if (has_ended(s.state()) && s.results_file("summary.json")) s.run_.reset();  // as after compute_results
+    // As after compute_results (which kept the view and let the model go if it ran):
+    // a data folder from before views were kept is replayed once, then no more.
+    if (s.run_ && has_ended(s.state()) && s.results_file("summary.json")) {
+      s.keep_run_view();
+      s.run_.reset();
+    }
   });
 }
 

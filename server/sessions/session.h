@@ -12,10 +12,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <unordered_map>
 
 #include "server/sessions/early_evaluation.h"
 #include "server/sessions/live_view.h"
+#include "server/sessions/run_view.h"
 #include "server/sessions/session_context.h"
 #include "server/sessions/session_request.h"
 #include "server/sessions/session_views.h"
@@ -40,6 +40,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void set_period(std::chrono::milliseconds period);
   // After a restart: replays `steps` steps from the seed (exact in budget mode),
   // then takes `state` (a running one comes back interrupted); done() after.
+  // An ended session with results takes the view it kept instead (run_view_file.h).
   void replay(std::size_t steps, SessionState state, const std::string& error, std::function<void()> done);
   // Deleted: no more work; its files and record are removed; done() after.
   void remove(std::function<void()> done);
@@ -59,6 +60,10 @@ class Session : public std::enable_shared_from_this<Session> {
   void take_step(bool scheduled);
   StepView observe(const StepRecord& record, bool live);
   void compute_results();
+  void keep_run_view();  // an ended session's, beside its results (run_view_file.h); a failure is logged
+  // An ended session with results and a readable kept view takes it and its
+  // state instead of replaying; false (nothing changed) otherwise.
+  bool restore_kept_view(std::size_t steps, SessionState state, const std::string& error);
   void persist();
   void publish_state();
   // Runs work on the strand, logging (never letting out) what it throws.
@@ -93,16 +98,9 @@ class Session : public std::enable_shared_from_this<Session> {
   SessionTimes times_;
   std::chrono::milliseconds period_;
   std::size_t steps_done_ = 0;
-  std::uint64_t late_steps_ = 0;
-  bool has_truth_ = false, results_ready_ = false, deleted_ = false;
+  bool results_ready_ = false, deleted_ = false;
   int pending_single_steps_ = 0;
-  std::vector<CellId> path_;
-  std::vector<HistoryPoint> history_;
-  std::unordered_map<CellId, SeenCell> seen_;
-  std::unordered_map<CellId, std::vector<std::uint32_t>> cell_topics_;
-  std::vector<std::string> topic_colours_;
-  std::string label_grid_;
-  std::optional<StepView> last_step_;
+  RunView run_view_;
 };
 
 }  // namespace curio::server

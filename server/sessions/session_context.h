@@ -15,6 +15,7 @@ namespace curio::server {
 
 struct SessionCounters {
   std::atomic<std::uint64_t> steps{0}, late{0};
+  std::atomic<std::uint64_t> replayed_steps{0};  // run again after a restart to rebuild a session
 };
 
 struct SessionContext {

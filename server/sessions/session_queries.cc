@@ -1,6 +1,7 @@
 // What a session tells its callers — its info, snapshot, cells, label grid and
 // result files — each read under the session's lock from what its strand keeps.
 #include <algorithm>
+#include <tuple>
 
 #include "server/sessions/session.h"
 
@@ -24,16 +25,16 @@ SessionInfo Session::info_locked(bool with_last_step) const {
   i.error = error_;
   i.steps_done = steps_done_;
   i.grid = words_->grid();
-  i.late_steps = late_steps_;
+  i.late_steps = run_view_.late_steps;
   i.parameters = settings_.values;
   i.parameters.set("period_ms", static_cast<std::int64_t>(period_.count()));
-  i.has_truth = has_truth_;
+  i.has_truth = run_view_.has_truth;
   i.results_ready = results_ready_;
   i.results_error = results_error_;
   i.results_pending = state_ == SessionState::kFinished && !deleted_ && !results_ready_ && results_error_.empty() &&
                       has_results_to_compute_locked() && !context_.stopping;
   i.times = times_;
-  if (with_last_step) i.last_step = last_step_;
+  if (with_last_step) i.last_step = run_view_.last_step;
   return i;
 }
 
@@ -46,10 +47,14 @@ SessionSnapshot Session::snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);
   SessionSnapshot s;
   s.info = info_locked();
-  for (CellId c : path_) s.path.push_back(words_->grid().coord(c));
-  s.history = history_;
-  for (const auto& [cell, seen] : seen_) s.seen.push_back(seen);
-  s.topic_colours = topic_colours_;
+  for (CellId c : run_view_.path) s.path.push_back(words_->grid().coord(c));
+  s.history = run_view_.history;
+  for (const auto& [cell, seen] : run_view_.seen) s.seen.push_back(seen);
+  // In the order they were seen, whatever the hash map's: the same run gives the same snapshot.
+  std::sort(s.seen.begin(), s.seen.end(), [](const SeenCell& a, const SeenCell& b) {
+    return std::tie(a.step, a.cell.row, a.cell.col) < std::tie(b.step, b.cell.row, b.cell.col);
+  });
+  s.topic_colours = run_view_.topic_colours;
   return s;
 }
 
@@ -61,15 +66,15 @@ std::optional<CellView> Session::cell(int col, int row) const {
   v.cell = {col, row};
   v.words = words_->count(c);
   std::lock_guard<std::mutex> lock(mutex_);
-  v.visits = static_cast<std::size_t>(std::count(path_.begin(), path_.end(), c));
-  if (const auto seen = seen_.find(c); seen != seen_.end()) v.seen = seen->second;
-  if (const auto topics = cell_topics_.find(c); topics != cell_topics_.end()) v.topic_counts = topics->second;
+  v.visits = static_cast<std::size_t>(std::count(run_view_.path.begin(), run_view_.path.end(), c));
+  if (const auto seen = run_view_.seen.find(c); seen != run_view_.seen.end()) v.seen = seen->second;
+  if (const auto topics = run_view_.cell_topics.find(c); topics != run_view_.cell_topics.end()) v.topic_counts = topics->second;
   return v;
 }
 
 std::string Session::label_grid() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return label_grid_;
+  return run_view_.label_grid;
 }
 
 }  // namespace curio::server

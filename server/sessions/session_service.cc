@@ -331,6 +331,7 @@ SessionMetrics SessionService::metrics() const {
   for (const auto& s : all) ++m.by_state[s->state()];
   m.steps = context_.counters.steps;
   m.late_steps = context_.counters.late;
+  m.replayed_steps = context_.counters.replayed_steps;
   return m;
 }
 

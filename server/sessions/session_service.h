@@ -30,7 +30,7 @@ struct SessionServiceOptions {
 
 struct SessionMetrics {
   std::map<SessionState, std::size_t> by_state;
-  std::uint64_t steps = 0, late_steps = 0;
+  std::uint64_t steps = 0, late_steps = 0, replayed_steps = 0;
 };
 
 class SessionService {

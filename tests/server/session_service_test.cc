@@ -15,6 +15,8 @@
 
 #include "core/world/generative_world.h"
 #include "server/sessions/once_work.h"
+#include "server/sessions/run_view_file.h"
+#include "server/wire/session_json.h"
 #include "tests/server/test_app.h"
 #include "tests/server/test_store.h"
 
@@ -324,6 +326,67 @@ TEST_F(ServiceTest, RestoreWaitsForTheMapThenReplaysExactly) {
   ASSERT_TRUE(after.last_step && before.last_step);
   EXPECT_EQ(after.last_step->record.cell, before.last_step->record.cell);  // replayed exactly (budget mode)
   EXPECT_EQ(after.last_step->record.labels, before.last_step->record.labels);
+}
+
+// A finished session comes back from the view it kept beside its results, not
+// by running every step again: the same hello, info, cells and label grid, and
+// no step replayed (the replay cost as long as the run: issue #10's notes).
+TEST_F(ServiceTest, AFinishedSessionComesBackFromItsKeptViewWithoutReplaying) {
+  const std::int64_t id = service_->create(request(12, 500, true)).id;
+  wait_for(id, [](const SessionInfo& s) { return s.results_ready; });
+  const auto view_file = run_view_file(dir_ / "sessions" / std::to_string(id));
+  ASSERT_TRUE(std::filesystem::exists(view_file));
+  const nlohmann::json hello = snapshot_json(service_->snapshot(id));
+  const nlohmann::json info = session_json(service_->info(id));
+  const std::string grid = service_->label_grid(id);
+  std::vector<nlohmann::json> cells;
+  for (int col = 0; col < 12; ++col) cells.push_back(cell_json(service_->cell(id, col, col % 12)));
+
+  open();
+  service_->restore();
+  service_->wait_restored();
+  EXPECT_EQ(service_->metrics().replayed_steps, 0u);
+  EXPECT_EQ(snapshot_json(service_->snapshot(id)), hello);
+  EXPECT_EQ(session_json(service_->info(id)), info);
+  EXPECT_EQ(service_->label_grid(id), grid);
+  for (int col = 0; col < 12; ++col) EXPECT_EQ(cell_json(service_->cell(id, col, col % 12)), cells[col]) << col;
+  EXPECT_TRUE(service_->info(id).results_ready);
+}
+
+// Without its view (a data folder from before views were kept, or a file that
+// went bad) a finished session is replayed as before, keeps the view then, and
+// the next restart uses it. A paused session is always replayed: it goes on.
+TEST_F(ServiceTest, WithoutAGoodKeptViewTheSessionIsReplayedOnceAndKeepsOne) {
+  const std::int64_t done = service_->create(request(12, 500, true)).id;
+  wait_for(done, [](const SessionInfo& s) { return s.results_ready; });
+  const std::int64_t paused = service_->create(request(1000, 500, true)).id;
+  wait_for(paused, [](const SessionInfo& s) { return s.steps_done >= 3; });
+  service_->control(paused, SessionAction::kPause);
+  wait_for(paused, [](const SessionInfo& s) { return s.state == SessionState::kPaused; });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const std::size_t paused_steps = service_->info(paused).steps_done;
+  const SessionInfo before = service_->info(done);
+  const auto view_file = run_view_file(dir_ / "sessions" / std::to_string(done));
+  std::ofstream(view_file, std::ios::binary | std::ios::trunc) << "curio-session-view 1\nsession 1\n";  // torn by hand
+
+  open();
+  service_->restore();
+  service_->wait_restored();
+  EXPECT_EQ(service_->metrics().replayed_steps, 12u + paused_steps);
+  const SessionInfo after = service_->info(done);
+  EXPECT_EQ(after.state, SessionState::kFinished);
+  EXPECT_TRUE(after.results_ready);
+  ASSERT_TRUE(after.last_step && before.last_step);
+  EXPECT_EQ(after.last_step->record.cell, before.last_step->record.cell);  // replayed exactly (budget mode)
+  EXPECT_EQ(after.last_step->record.labels, before.last_step->record.labels);
+  EXPECT_NO_THROW(load_run_view(view_file, done, after.grid, 12));  // kept again, whole
+
+  open();
+  service_->restore();
+  service_->wait_restored();
+  EXPECT_EQ(service_->metrics().replayed_steps, paused_steps);  // the paused one only
+  EXPECT_EQ(service_->info(paused).state, SessionState::kPaused);
+  EXPECT_EQ(service_->info(done).last_step->record.labels, before.last_step->record.labels);
 }
 
 }  // namespace
