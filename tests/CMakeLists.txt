@@ -19,7 +19,8 @@ curio_test(core_model_test
   core/model_file_test.cc
   core/batch_learning_test.cc
   core/frozen_labeler_test.cc
-  core/map_labels_file_test.cc)
+  core/map_labels_file_test.cc
+  core/payload_reader_test.cc)
 curio_test(core_world_test core/generative_world_test.cc)
 curio_test(core_eval_test core/mutual_information_test.cc core/topic_alignment_test.cc core/signed_rank_test.cc)
 
