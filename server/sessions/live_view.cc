@@ -37,7 +37,7 @@ LiveView make_live_view(std::int64_t session, const Exploration& run, const Grou
   }
 
   std::string& out = view.label_grid;
-  out.reserve(16 + 2 * online.size());
+  out.reserve(kLabelGridHeaderBytes + 2 * online.size());
   out = "CLG1";
   put32(out, static_cast<std::uint32_t>(session));
   put32(out, static_cast<std::uint32_t>(run.records().size()));

@@ -18,6 +18,9 @@
 
 namespace curio::server {
 
+// The label grid frame's header: "CLG1", u32 session, u32 steps done, u16 cols, u16 rows.
+constexpr std::size_t kLabelGridHeaderBytes = 16;
+
 struct LiveView {
   // "CLG1", u32 session, u32 steps done, u16 cols, u16 rows, then cols·rows
   // u16 labels (row-major, little endian; 65535 = not visited).

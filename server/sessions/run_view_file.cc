@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/io/checked_file.h"
+#include "server/sessions/live_view.h"
 
 namespace curio::server {
 namespace {
@@ -12,7 +13,6 @@ constexpr const char* kRunViewKind = "curio-session-view";
 constexpr int kRunViewVersion = 1;
 // Far above any real view (a 100 MP map at its smallest cells has ~400k of them), and checked before it is read.
 constexpr std::size_t kMaxRunViewBytes = std::size_t{1} << 30;
-constexpr std::size_t kLabelGridHeaderBytes = 16;  // live_view.h: "CLG1", u32, u32, u16, u16
 
 // Cells are written as ids and read back checked against the grid, so every
 // coordinate a restored view holds is on the map.
